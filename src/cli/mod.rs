@@ -1,0 +1,139 @@
+//! The command line: `quadrant validate`, `spp` and `run`. Every error is one line on
+//! stderr and a non-zero exit status.
+
+mod run;
+mod spp;
+mod validate;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::condition::Condition;
+use crate::ship::Ship;
+use crate::ship::io::{load_ship_file, parse_ship_file};
+use crate::units::knots_to_m_s;
+
+/// The tanker's ship file, bundled so that the commands work from any directory.
+pub const TANKER_TOML: &str = include_str!("../../ships/tanker.toml");
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "quadrant",
+    version,
+    about = "Four-quadrant ship maneuvering simulator (Oltmann & Sharma 1984)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Reproduce the paper's Tables 4 and 5 and print paper against simulation.
+    Validate(validate::ValidateArgs),
+    /// The self-propulsion point: propeller rate, steam and power at a speed.
+    Spp(spp::SppArgs),
+    /// Simulate one maneuver and print its characteristics.
+    Run(run::RunArgs),
+}
+
+/// Ship, condition and speed, shared by the commands that simulate.
+#[derive(Debug, clap::Args)]
+struct ShipArgs {
+    /// Ship file (TOML); the bundled tanker if omitted.
+    #[arg(long, value_name = "FILE")]
+    ship: Option<PathBuf>,
+    /// Simulation condition: cprm, cprs or csrs.
+    #[arg(long, value_parser = parse_condition)]
+    condition: Condition,
+    /// Approach speed in knots; the ship file's if omitted.
+    #[arg(long = "speed-kn", value_name = "U", value_parser = parse_speed)]
+    speed_kn: Option<f64>,
+}
+
+impl ShipArgs {
+    fn load(&self) -> Result<Ship, String> {
+        load_ship(self.ship.as_deref())
+    }
+
+    fn approach_speed_m_s(&self, ship: &Ship) -> f64 {
+        self.speed_kn.map_or(ship.approach_speed_m_s, knots_to_m_s)
+    }
+}
+
+fn parse_condition(text: &str) -> Result<Condition, String> {
+    text.parse()
+}
+
+fn parse_speed(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && (0.0..=60.0).contains(&v) => Ok(v),
+        _ => Err(format!("`{text}` is not a speed in knots from 0 to 60")),
+    }
+}
+
+/// Loads a ship file, or the bundled tanker.
+fn load_ship(path: Option<&Path>) -> Result<Ship, String> {
+    let file = match path {
+        Some(path) => load_ship_file(path),
+        None => parse_ship_file(TANKER_TOML, "ships/tanker.toml (bundled)"),
+    }
+    .map_err(|e| e.to_string())?;
+    Ok(Ship::from_file(&file))
+}
+
+/// Prints JSON to stdout.
+fn print_json(value: &impl serde::Serialize) -> Result<(), String> {
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| format!("cannot write JSON: {e}"))?;
+    println!("{text}");
+    Ok(())
+}
+
+/// Clap's multi-line error as one line: the message and any tip.
+fn one_line_clap_error(error: &clap::Error) -> String {
+    let rendered = error.render().to_string();
+    let mut parts = rendered.lines().map(str::trim).filter(|l| {
+        !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
+    });
+    let first = parts
+        .next()
+        .unwrap_or("error: invalid arguments")
+        .to_string();
+    let first = first.strip_prefix("error: ").unwrap_or(&first).to_string();
+    let tips: Vec<&str> = parts.filter(|l| l.starts_with("tip:")).collect();
+    if tips.is_empty() {
+        first
+    } else {
+        format!("{first} ({}); see --help", tips.join("; "))
+    }
+}
+
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) if !error.use_stderr() => {
+            // --help and --version.
+            let _ = error.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(error) => {
+            eprintln!("error: {}", one_line_clap_error(&error));
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cli.command {
+        Command::Validate(args) => validate::run(args),
+        Command::Spp(args) => spp::run(args),
+        Command::Run(args) => run::run(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {}", message.replace('\n', " "));
+            ExitCode::FAILURE
+        }
+    }
+}

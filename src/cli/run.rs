@@ -1,0 +1,92 @@
+//! `quadrant run`: one maneuver, its characteristics and optionally its time history.
+
+use std::path::PathBuf;
+
+use super::{ShipArgs, print_json};
+use crate::atomic_write::write_atomically;
+use crate::characteristics::Characteristics;
+use crate::history_csv;
+use crate::maneuver::{Maneuver, RunSetup, simulate};
+use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    ship: ShipArgs,
+    /// zigzag:DELTA/PSI, turning:DELTA, crashback:DELTA or orders:FILE (degrees;
+    /// negative rudder is starboard).
+    #[arg(long, value_name = "SPEC", value_parser = Maneuver::parse)]
+    maneuver: Maneuver,
+    /// Fixed duration in seconds; by default the run ends when its characteristics are complete.
+    #[arg(long, value_name = "S")]
+    duration: Option<f64>,
+    /// Write the time history and force breakdown to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Print the characteristics as one flat JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: RunArgs) -> Result<(), String> {
+    let ship = args.ship.load()?;
+    let max_helm = args.maneuver.max_helm_rad();
+    if max_helm > ship.steering_gear.max_angle_rad + 1e-12 {
+        return Err(format!(
+            "the maneuver orders {:.1} deg of rudder, but {}'s steering gear stops at {:.1} deg",
+            rad_to_deg(max_helm),
+            ship.name,
+            rad_to_deg(ship.steering_gear.max_angle_rad)
+        ));
+    }
+    let mut setup = RunSetup::new(&ship, args.ship.condition, args.maneuver);
+    setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
+    setup.duration_s = args.duration;
+    let run = simulate(&ship, &setup).map_err(|e| e.to_string())?;
+    if let Some(path) = &args.csv {
+        let bytes =
+            history_csv::to_csv(&run.history).map_err(|e| format!("cannot format the CSV: {e}"))?;
+        write_atomically(path, &bytes)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    let mut columns = Characteristics::of(&run).columns();
+    if columns.is_empty()
+        && let Some(last) = run.history.last()
+    {
+        // A schedule of orders: report where it ended.
+        let s = &last.state;
+        columns = vec![
+            ("t_s", Some(last.time_s)),
+            ("x0_m", Some(s.x0_m)),
+            ("y0_m", Some(s.y0_m)),
+            ("psi_deg", Some(rad_to_deg(s.psi_rad))),
+            ("U_kn", Some(m_s_to_knots(s.speed_m_s()))),
+            ("n_rpm", Some(rps_to_rpm(s.shaft_rate_rps))),
+        ];
+    }
+    if args.json {
+        let object: serde_json::Map<String, serde_json::Value> = columns
+            .iter()
+            .map(|(name, value)| {
+                (
+                    name.to_string(),
+                    value.map_or(serde_json::Value::Null, serde_json::Value::from),
+                )
+            })
+            .collect();
+        return print_json(&object);
+    }
+    println!(
+        "{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
+        ship.name,
+        setup.condition,
+        m_s_to_knots(setup.approach_speed_m_s),
+        rps_to_rpm(run.approach.shaft_rate_rps),
+        run.approach.steam_fraction
+    );
+    for (name, value) in columns {
+        let shown = value.map_or("-".to_string(), |v| format!("{v:.3}"));
+        println!("  {name:<22} {shown:>12}");
+    }
+    Ok(())
+}

@@ -1,0 +1,56 @@
+//! `quadrant spp`: the self-propulsion point.
+
+use serde::Serialize;
+
+use super::{ShipArgs, print_json};
+use crate::self_propulsion::self_propulsion_point;
+use crate::units::{m_s_to_knots, rps_to_rpm};
+
+#[derive(Debug, clap::Args)]
+pub struct SppArgs {
+    #[command(flatten)]
+    ship: ShipArgs,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct SppReport {
+    condition: String,
+    speed_kn: f64,
+    n_rpm: f64,
+    steam_fraction: f64,
+    power_fraction: f64,
+    thrust_kn: f64,
+    torque_knm: f64,
+}
+
+pub fn run(args: SppArgs) -> Result<(), String> {
+    let ship = args.ship.load()?;
+    let speed = args.ship.approach_speed_m_s(&ship);
+    let point =
+        self_propulsion_point(&ship, args.ship.condition, speed).map_err(|e| e.to_string())?;
+    let report = SppReport {
+        condition: args.ship.condition.to_string(),
+        speed_kn: m_s_to_knots(speed),
+        n_rpm: rps_to_rpm(point.shaft_rate_rps),
+        steam_fraction: point.steam_fraction,
+        power_fraction: point.power_fraction,
+        thrust_kn: point.thrust_n * 1e-3,
+        torque_knm: point.propeller_torque_n_m * 1e-3,
+    };
+    if args.json {
+        return print_json(&report);
+    }
+    println!(
+        "{} self-propulsion point, {} at {:.2} kn",
+        ship.name, report.condition, report.speed_kn
+    );
+    println!("  propeller rate   {:8.2} RPM", report.n_rpm);
+    println!("  steam            {:8.3} of rated", report.steam_fraction);
+    println!("  power            {:8.3} of rated", report.power_fraction);
+    println!("  thrust           {:8.1} kN", report.thrust_kn);
+    println!("  torque           {:8.1} kN m", report.torque_knm);
+    Ok(())
+}

@@ -1,0 +1,76 @@
+//! `quadrant validate`: the paper's Tables 4 and 5 against the simulation.
+
+use std::path::PathBuf;
+
+use super::{load_ship, print_json};
+use crate::validate::{ReferenceTables, TableReport, validate};
+
+#[derive(Debug, clap::Args)]
+pub struct ValidateArgs {
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Directory with tanker_table4_zigzag.csv and tanker_table5_turning.csv; the
+    /// bundled copies of the paper's tables if omitted.
+    #[arg(long, value_name = "DIR")]
+    reference: Option<PathBuf>,
+}
+
+fn read(dir: &std::path::Path, name: &str) -> Result<String, String> {
+    let path = dir.join(name);
+    std::fs::read_to_string(&path)
+        .map_err(|e| format!("{}: cannot read reference table: {e}", path.display()))
+}
+
+pub fn run(args: ValidateArgs) -> Result<(), String> {
+    let ship = load_ship(None)?;
+    let report = match &args.reference {
+        None => validate(&ship, &ReferenceTables::default()),
+        Some(dir) => {
+            let t4 = read(dir, "tanker_table4_zigzag.csv")?;
+            let t5 = read(dir, "tanker_table5_turning.csv")?;
+            let (n4, n5) = (
+                dir.join("tanker_table4_zigzag.csv"),
+                dir.join("tanker_table5_turning.csv"),
+            );
+            let (n4, n5) = (n4.display().to_string(), n5.display().to_string());
+            validate(
+                &ship,
+                &ReferenceTables {
+                    table4: (&t4, &n4),
+                    table5: (&t5, &n5),
+                },
+            )
+        }
+    }
+    .map_err(|e| e.to_string())?;
+    if args.json {
+        return print_json(&report);
+    }
+    print_table("Table 4, zigzag maneuvers", &report.table4);
+    println!();
+    print_table("Table 5, turning circles", &report.table5);
+    Ok(())
+}
+
+fn print_table(title: &str, table: &TableReport) {
+    println!(
+        "{title}: median |error| {:.2} %, max {:.2} %",
+        table.median_abs_err_pct, table.max_abs_err_pct
+    );
+    for row in &table.rows {
+        println!("  {}", row.label);
+        for cell in &row.cells {
+            let simulated = cell
+                .simulated
+                .map_or("-".to_string(), |v| format!("{v:.3}"));
+            let error = cell
+                .abs_err_pct
+                .map_or("-".to_string(), |e| format!("{e:.2} %"));
+            println!(
+                "    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
+                cell.column, cell.paper, simulated, error
+            );
+        }
+    }
+}

@@ -1,0 +1,89 @@
+//! The time history of a run as CSV: the state in the paper's units, then the force
+//! breakdown by mechanism (kN and kN m).
+
+use crate::model::Force3;
+use crate::simulation::history::History;
+use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+
+/// The mechanisms of the breakdown, by their subscripts in Eqs. (12)-(14).
+const MECHANISMS: [&str; 6] = ["I", "HL", "HC", "RT", "P", "R"];
+
+pub fn header() -> Vec<String> {
+    let mut columns: Vec<String> = [
+        "t_s",
+        "x0_m",
+        "y0_m",
+        "psi_deg",
+        "u_m_s",
+        "v_m_s",
+        "r_deg_s",
+        "n_rpm",
+        "delta_deg",
+        "U_kn",
+        "beta_deg",
+        "steam_fraction",
+        "thrust_kN",
+        "torque_kNm",
+        "engine_torque_kNm",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    for m in MECHANISMS {
+        columns.extend([
+            format!("X_{m}_kN"),
+            format!("Y_{m}_kN"),
+            format!("N_{m}_kNm"),
+        ]);
+    }
+    columns.extend(["X_kN".into(), "Y_kN".into(), "N_kNm".into()]);
+    columns
+}
+
+/// The whole history as CSV text.
+pub fn to_csv(history: &History) -> Result<Vec<u8>, csv::Error> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(header())?;
+    for sample in &history.samples {
+        let s = &sample.state;
+        let f = &sample.forces;
+        let mut row = vec![
+            sample.time_s,
+            s.x0_m,
+            s.y0_m,
+            rad_to_deg(s.psi_rad),
+            s.u_m_s,
+            s.v_m_s,
+            rad_to_deg(s.r_rad_s),
+            rps_to_rpm(s.shaft_rate_rps),
+            rad_to_deg(sample.rudder_angle_rad),
+            m_s_to_knots(s.speed_m_s()),
+            rad_to_deg(s.drift_angle_rad()),
+            sample.steam_fraction.unwrap_or(f64::NAN),
+            f.propeller_state.thrust_n * 1e-3,
+            f.propeller_state.torque_n_m * 1e-3,
+            sample.engine_torque_n_m * 1e-3,
+        ];
+        let parts: [Force3; 7] = [
+            f.ideal_fluid,
+            f.hull_lifting,
+            f.cross_flow,
+            f.resistance,
+            f.propeller,
+            f.rudder,
+            f.total(),
+        ];
+        for part in parts {
+            row.extend([part.x_n * 1e-3, part.y_n * 1e-3, part.n_n_m * 1e-3]);
+        }
+        // An empty cell where a value does not apply (steam under RPM control).
+        writer.write_record(row.iter().map(|v| {
+            if v.is_finite() {
+                v.to_string()
+            } else {
+                String::new()
+            }
+        }))?;
+    }
+    writer.into_inner().map_err(|e| e.into_error().into())
+}

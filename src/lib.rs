@@ -1,0 +1,20 @@
+//! Quadrant: the four-quadrant maneuvering model of Oltmann and Sharma (1984).
+//!
+//! The core (model, simulation, maneuvers, characteristics) depends on no GUI or GPU
+//! crate; front ends build on it.
+
+pub mod atomic_write;
+pub mod characteristics;
+pub mod cli;
+pub mod condition;
+pub mod history_csv;
+pub mod machinery;
+pub mod maneuver;
+pub mod model;
+pub mod roots;
+pub mod self_propulsion;
+pub mod ship;
+pub mod simulation;
+pub mod toml_source;
+pub mod units;
+pub mod validate;

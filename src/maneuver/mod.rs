@@ -1,0 +1,113 @@
+//! The maneuvers of Sect. 3: zigzag, turning circle, crashback, and a general schedule
+//! of timed orders. Each starts in steady straight motion at the self-propulsion point.
+
+pub mod crashback;
+pub mod orders;
+pub mod spec;
+pub mod turning;
+pub mod zigzag;
+
+use thiserror::Error;
+
+use crate::condition::{Condition, EngineControl};
+use crate::model::motion::ShipState;
+use crate::self_propulsion::{SelfPropulsionError, SelfPropulsionPoint, self_propulsion_point};
+use crate::ship::Ship;
+use crate::simulation::controls::{EngineSetting, Ramp};
+use crate::simulation::history::History;
+use crate::simulation::{DEFAULT_STEP_S, SimulationError, Simulator};
+pub use orders::OrderSchedule;
+pub use spec::Maneuver;
+
+#[derive(Debug, Error)]
+pub enum ManeuverError {
+    #[error(transparent)]
+    SelfPropulsion(#[from] SelfPropulsionError),
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Everything a run needs besides the ship.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSetup {
+    pub condition: Condition,
+    pub maneuver: Maneuver,
+    pub approach_speed_m_s: f64,
+    /// Fixed duration; None lets the maneuver end where its characteristics are complete.
+    pub duration_s: Option<f64>,
+    pub step_s: f64,
+}
+
+impl RunSetup {
+    pub fn new(ship: &Ship, condition: Condition, maneuver: Maneuver) -> Self {
+        Self {
+            condition,
+            maneuver,
+            approach_speed_m_s: ship.approach_speed_m_s,
+            duration_s: None,
+            step_s: DEFAULT_STEP_S,
+        }
+    }
+}
+
+/// A finished run: its approach point and its time history.
+#[derive(Debug, Clone)]
+pub struct ManeuverRun {
+    pub setup: RunSetup,
+    pub approach: SelfPropulsionPoint,
+    pub history: History,
+}
+
+/// A simulator in steady straight motion at the self-propulsion point of `setup`.
+pub fn start<'a>(
+    ship: &'a Ship,
+    setup: &RunSetup,
+) -> Result<(Simulator<'a>, SelfPropulsionPoint), ManeuverError> {
+    let approach = self_propulsion_point(ship, setup.condition, setup.approach_speed_m_s)?;
+    let initial = ShipState {
+        u_m_s: setup.approach_speed_m_s,
+        shaft_rate_rps: approach.shaft_rate_rps,
+        ..ShipState::default()
+    };
+    let engine = match setup.condition.engine_control() {
+        EngineControl::ConstantRate => EngineSetting::Rate(Ramp::constant(approach.shaft_rate_rps)),
+        EngineControl::ConstantSteam => {
+            EngineSetting::Steam(Ramp::constant(approach.steam_fraction))
+        }
+    };
+    let simulator = Simulator::new(ship, setup.condition.scale(), initial, engine, setup.step_s);
+    Ok((simulator, approach))
+}
+
+/// Runs the maneuver of `setup` from its approach condition.
+pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverError> {
+    if !(setup.step_s > 0.0 && setup.step_s.is_finite()) {
+        return Err(ManeuverError::Invalid(format!(
+            "the integration step must be a positive number of seconds, not {}",
+            setup.step_s
+        )));
+    }
+    if let Some(duration) = setup.duration_s
+        && !(duration > 0.0 && duration.is_finite())
+    {
+        return Err(ManeuverError::Invalid(format!(
+            "the duration must be a positive number of seconds, not {duration}"
+        )));
+    }
+    let (mut simulator, approach) = start(ship, setup)?;
+    match &setup.maneuver {
+        Maneuver::Zigzag(z) => zigzag::run(&mut simulator, z, setup.duration_s)?,
+        Maneuver::Turning(t) => turning::run(&mut simulator, t, setup.duration_s)?,
+        Maneuver::Crashback(c) => {
+            crashback::run(&mut simulator, setup.condition, c, setup.duration_s)?
+        }
+        Maneuver::Orders(o) => orders::run(&mut simulator, setup.condition, o, setup.duration_s)?,
+    }
+    Ok(ManeuverRun {
+        setup: setup.clone(),
+        approach,
+        history: simulator.into_history(),
+    })
+}

@@ -1,0 +1,49 @@
+//! The turning circle (Table 5): helm ordered at t = 0 and held until the turn is steady.
+
+use crate::simulation::history::Sample;
+use crate::simulation::{SimulationError, Simulator};
+use std::f64::consts::PI;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Turning {
+    pub rudder_angle_rad: f64,
+}
+
+/// Upper bound of a run without a fixed duration.
+pub const MAX_DURATION_S: f64 = 20_000.0;
+/// Relative change per [`STEADY_HORIZON_S`] below which speed and yaw rate count as steady.
+const STEADY_TOLERANCE: f64 = 1e-6;
+const STEADY_HORIZON_S: f64 = 100.0;
+const CHUNK_S: f64 = 10.0;
+
+/// Steady: u and r change by less than a part in a million per 100 s.
+pub fn is_steady(sample: &Sample) -> bool {
+    let s = &sample.state;
+    let relative =
+        |rate: f64, value: f64| rate.abs() * STEADY_HORIZON_S <= STEADY_TOLERANCE * value.abs();
+    relative(sample.rate[3], s.u_m_s.hypot(s.v_m_s))
+        && relative(sample.rate[4], s.u_m_s.hypot(s.v_m_s))
+        && relative(sample.rate[5], s.r_rad_s)
+}
+
+pub fn run(
+    simulator: &mut Simulator<'_>,
+    turning: &Turning,
+    duration_s: Option<f64>,
+) -> Result<(), SimulationError> {
+    simulator.order_helm(turning.rudder_angle_rad);
+    if let Some(duration) = duration_s {
+        simulator.advance(duration, None)?;
+        return Ok(());
+    }
+    // Past a full circle (Table 5's max transfer), then on to the steady turn.
+    while simulator.time_s() < MAX_DURATION_S {
+        let end = (simulator.time_s() + CHUNK_S).min(MAX_DURATION_S);
+        simulator.advance(end, None)?;
+        let past_full_circle = simulator.state().psi_rad.abs() >= 2.0 * PI;
+        if past_full_circle && simulator.history().last().is_some_and(is_steady) {
+            break;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,159 @@
+//! Equations of motion (1)-(7) in body axes with the origin at midship.
+
+use super::forces::{self, ForceBreakdown, ForceInputs};
+use super::{Acceleration, Velocity};
+use crate::ship::{Scale, Ship};
+
+/// The state vector: position and heading in earth axes, body velocities, shaft rate.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ShipState {
+    pub x0_m: f64,
+    pub y0_m: f64,
+    /// Heading, positive to starboard.
+    pub psi_rad: f64,
+    pub u_m_s: f64,
+    pub v_m_s: f64,
+    pub r_rad_s: f64,
+    pub shaft_rate_rps: f64,
+}
+
+/// Number of components of [`ShipState`].
+pub const STATE_LEN: usize = 7;
+
+impl ShipState {
+    pub fn to_array(&self) -> [f64; STATE_LEN] {
+        [
+            self.x0_m,
+            self.y0_m,
+            self.psi_rad,
+            self.u_m_s,
+            self.v_m_s,
+            self.r_rad_s,
+            self.shaft_rate_rps,
+        ]
+    }
+
+    pub fn from_array(a: &[f64; STATE_LEN]) -> Self {
+        Self {
+            x0_m: a[0],
+            y0_m: a[1],
+            psi_rad: a[2],
+            u_m_s: a[3],
+            v_m_s: a[4],
+            r_rad_s: a[5],
+            shaft_rate_rps: a[6],
+        }
+    }
+
+    pub fn velocity(&self) -> Velocity {
+        Velocity {
+            u_m_s: self.u_m_s,
+            v_m_s: self.v_m_s,
+            r_rad_s: self.r_rad_s,
+        }
+    }
+
+    /// Speed over ground U = sqrt(u^2 + v^2).
+    pub fn speed_m_s(&self) -> f64 {
+        self.u_m_s.hypot(self.v_m_s)
+    }
+
+    /// Drift angle beta = atan2(-v, u).
+    pub fn drift_angle_rad(&self) -> f64 {
+        (-self.v_m_s).atan2(self.u_m_s)
+    }
+}
+
+/// How the shaft is driven: at a prescribed rate of change (constant-RPM control) or by
+/// the turbine at a steam fraction through Eq. (7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ShaftDrive {
+    Rate { shaft_acceleration_rps2: f64 },
+    Steam { steam_fraction: f64 },
+}
+
+/// The controls at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controls {
+    pub rudder_angle_rad: f64,
+    pub shaft: ShaftDrive,
+}
+
+/// The time derivative of the state and the forces behind it.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Derivative {
+    pub rate: [f64; STATE_LEN],
+    pub forces: ForceBreakdown,
+    /// Q_E of Eqs. (58)-(59) (0 under rate control).
+    pub engine_torque_n_m: f64,
+}
+
+/// Eqs. (1)-(7): the acceleration terms of (18)-(20) are moved to the left side and the
+/// coupled sway-yaw pair (5)-(6) is solved as a 2x2 system.
+pub fn derivative(ship: &Ship, scale: Scale, state: &ShipState, controls: &Controls) -> Derivative {
+    let velocity = state.velocity();
+    let Velocity {
+        u_m_s: u,
+        v_m_s: v,
+        r_rad_s: r,
+    } = velocity;
+    let inputs = ForceInputs {
+        velocity,
+        shaft_rate_rps: state.shaft_rate_rps,
+        rudder_angle_rad: controls.rudder_angle_rad,
+    };
+    let mut forces = forces::evaluate(ship, scale, &inputs);
+    let f = forces.total();
+    let m = ship.mass_kg;
+    let xg = ship.x_g_m;
+    let added = &ship.ideal_fluid;
+
+    // (4): (m - X_ud) u' = X + m (v r + x_G r^2)
+    let u_dot = (f.x_n + m * (v * r + xg * r * r)) / (m - added.x_ud_kg);
+    // (5)-(6): [m - Y_vd, m x_G - Y_rd; m x_G - N_vd, I_zz - N_rd] [v'; r'] = rhs
+    let a11 = m - added.y_vd_kg;
+    let a12 = m * xg - added.y_rd_kg_m;
+    let a21 = m * xg - added.n_vd_kg_m;
+    let a22 = ship.yaw_inertia_kg_m2 - added.n_rd_kg_m2;
+    let b1 = f.y_n - m * u * r;
+    let b2 = f.n_n_m - m * xg * u * r;
+    let det = a11 * a22 - a12 * a21;
+    let v_dot = (b1 * a22 - a12 * b2) / det;
+    let r_dot = (a11 * b2 - a21 * b1) / det;
+
+    forces.ideal_fluid += added.acceleration_forces(Acceleration {
+        u_m_s2: u_dot,
+        v_m_s2: v_dot,
+        r_rad_s2: r_dot,
+    });
+
+    let (shaft_dot, engine_torque) = match controls.shaft {
+        ShaftDrive::Rate {
+            shaft_acceleration_rps2,
+        } => (shaft_acceleration_rps2, 0.0),
+        ShaftDrive::Steam { steam_fraction } => {
+            let engine = ship
+                .turbine
+                .torque_n_m(steam_fraction, state.shaft_rate_rps);
+            let propeller = forces.propeller_state.torque_n_m;
+            (
+                ship.turbine.shaft_acceleration_rps2(engine, propeller),
+                engine,
+            )
+        }
+    };
+    let (sin_psi, cos_psi) = state.psi_rad.sin_cos();
+    Derivative {
+        rate: [
+            u * cos_psi - v * sin_psi, // (1)
+            u * sin_psi + v * cos_psi, // (2)
+            r,                         // (3)
+            u_dot,
+            v_dot,
+            r_dot,
+            shaft_dot, // (7)
+        ],
+        forces,
+        engine_torque_n_m: engine_torque,
+    }
+}

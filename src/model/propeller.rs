@@ -1,0 +1,211 @@
+//! Propeller thrust, torque and side force in four quadrants, Eqs. (40)-(46).
+
+use std::f64::consts::PI;
+
+use super::Force3;
+use crate::ship::file::{PropellerCurveFile, PropellerFile};
+
+/// The composite approximation of Eqs. (43)-(44): a first-quadrant fit for small
+/// advance angles and a two-parameter four-quadrant form elsewhere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PropellerCurve {
+    pub low_eps_limit_rad: f64,
+    pub constant: f64,
+    pub cos_eps: f64,
+    pub sin_eps: f64,
+    pub cos_abs_cos: f64,
+    pub sin_abs_sin: f64,
+}
+
+impl PropellerCurve {
+    /// From the file's values, divided by `scale` (10 for the printed 10 C_Q*).
+    pub fn from_file(file: &PropellerCurveFile, scale: f64) -> Self {
+        Self {
+            low_eps_limit_rad: file.low_eps_limit_deg.to_radians(),
+            constant: file.r#const / scale,
+            cos_eps: file.cos_eps / scale,
+            sin_eps: file.sin_eps / scale,
+            cos_abs_cos: file.cos_abs_cos / scale,
+            sin_abs_sin: file.sin_abs_sin / scale,
+        }
+    }
+
+    /// The coefficient at advance angle eps in (-pi, pi].
+    pub fn value(&self, eps_rad: f64) -> f64 {
+        let (sin, cos) = eps_rad.sin_cos();
+        if (0.0..self.low_eps_limit_rad).contains(&eps_rad) {
+            self.constant + self.cos_eps * cos + self.sin_eps * sin
+        } else {
+            self.cos_abs_cos * cos * cos.abs() + self.sin_abs_sin * sin * sin.abs()
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Propeller {
+    pub diameter_m: f64,
+    /// C_T*(eps), Eq. (41).
+    pub thrust_coefficient: PropellerCurve,
+    /// C_Q*(eps), Eq. (42).
+    pub torque_coefficient: PropellerCurve,
+    /// Y_PT and N_PT'' of Eq. (46) for T >= 0 and for T < 0.
+    pub side_force_per_thrust_ahead: f64,
+    pub yaw_moment_per_thrust_ahead_bis: f64,
+    pub side_force_per_thrust_astern: f64,
+    pub yaw_moment_per_thrust_astern_bis: f64,
+}
+
+/// What the propeller does at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PropellerState {
+    /// u_p = (1 - w) u, Eq. (45).
+    pub inflow_m_s: f64,
+    /// eps of Eq. (40), in (-pi, pi].
+    pub advance_angle_rad: f64,
+    pub thrust_n: f64,
+    pub torque_n_m: f64,
+    /// X_P, Y_P, N_P of Eqs. (45)-(46).
+    pub force: Force3,
+}
+
+impl From<&PropellerFile> for Propeller {
+    fn from(file: &PropellerFile) -> Self {
+        Self {
+            diameter_m: file.D_m,
+            thrust_coefficient: PropellerCurve::from_file(&file.CT, 1.0),
+            torque_coefficient: PropellerCurve::from_file(&file.CQ_times_10, 10.0),
+            side_force_per_thrust_ahead: file.Y_PT_plus,
+            yaw_moment_per_thrust_ahead_bis: file.N_PT_plus_bis,
+            side_force_per_thrust_astern: file.Y_PT_minus,
+            yaw_moment_per_thrust_astern_bis: file.N_PT_minus_bis,
+        }
+    }
+}
+
+impl Propeller {
+    /// Disk area A0 = pi D^2 / 4.
+    pub fn disk_area_m2(&self) -> f64 {
+        0.25 * PI * self.diameter_m * self.diameter_m
+    }
+
+    /// Thrust, torque and forces at surge speed u and shaft rate n, Eqs. (40)-(46).
+    pub fn evaluate(
+        &self,
+        u_m_s: f64,
+        shaft_rate_rps: f64,
+        wake_fraction: f64,
+        thrust_deduction: f64,
+        length_m: f64,
+        water_density_kg_m3: f64,
+    ) -> PropellerState {
+        let inflow = (1.0 - wake_fraction) * u_m_s;
+        let blade_speed = 0.7 * PI * shaft_rate_rps * self.diameter_m;
+        let eps = inflow.atan2(blade_speed);
+        let dynamic = 0.5
+            * water_density_kg_m3
+            * self.disk_area_m2()
+            * (inflow * inflow + blade_speed * blade_speed);
+        let thrust = self.thrust_coefficient.value(eps) * dynamic;
+        let torque = self.torque_coefficient.value(eps) * dynamic * self.diameter_m;
+        let (y_per_t, n_per_t_bis) = if thrust >= 0.0 {
+            (
+                self.side_force_per_thrust_ahead,
+                self.yaw_moment_per_thrust_ahead_bis,
+            )
+        } else {
+            (
+                self.side_force_per_thrust_astern,
+                self.yaw_moment_per_thrust_astern_bis,
+            )
+        };
+        PropellerState {
+            inflow_m_s: inflow,
+            advance_angle_rad: eps,
+            thrust_n: thrust,
+            torque_n_m: torque,
+            force: Force3::new(
+                (1.0 - thrust_deduction) * thrust,
+                y_per_t * thrust,
+                n_per_t_bis * length_m * thrust,
+            ),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tanker() -> Propeller {
+        let ct = PropellerCurveFile {
+            low_eps_limit_deg: 21.0,
+            r#const: -0.833,
+            cos_eps: 1.02,
+            sin_eps: -0.332,
+            cos_abs_cos: 0.099,
+            sin_abs_sin: -0.671,
+        };
+        let cq = PropellerCurveFile {
+            low_eps_limit_deg: 21.0,
+            r#const: -1.171,
+            cos_eps: 1.378,
+            sin_eps: -0.235,
+            cos_abs_cos: 0.158,
+            sin_abs_sin: -0.824,
+        };
+        Propeller {
+            diameter_m: 7.91,
+            thrust_coefficient: PropellerCurve::from_file(&ct, 1.0),
+            torque_coefficient: PropellerCurve::from_file(&cq, 10.0),
+            side_force_per_thrust_ahead: -0.03,
+            yaw_moment_per_thrust_ahead_bis: 0.015,
+            side_force_per_thrust_astern: 0.41,
+            yaw_moment_per_thrust_astern_bis: -0.105,
+        }
+    }
+
+    #[test]
+    fn curves_in_each_quadrant() {
+        let p = tanker();
+        let ct = |deg: f64| p.thrust_coefficient.value(deg.to_radians());
+        // Bollard pull ahead, first-quadrant fit.
+        assert!((ct(0.0) - 0.187).abs() < 1e-12);
+        // The two forms meet near 21 deg.
+        assert!((ct(20.999) - ct(21.0)).abs() < 1e-3);
+        // Ship ahead, propeller astern (second quadrant): strongly negative.
+        let e = 135f64.to_radians();
+        let expected = 0.099 * e.cos() * e.cos().abs() - 0.671 * e.sin() * e.sin().abs();
+        assert!((ct(135.0) - expected).abs() < 1e-12);
+        // Bollard pull astern (eps = 180 deg) and ship astern, propeller ahead.
+        assert!((ct(180.0) + 0.099).abs() < 1e-12);
+        assert!((ct(-90.0) - 0.671).abs() < 1e-12);
+        let cq = p.torque_coefficient.value(0.0);
+        assert!((cq - (1.378 - 1.171) / 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn thrust_torque_and_side_force_worked_by_hand() {
+        let p = tanker();
+        let state = p.evaluate(5.0, 1.5, 0.37, 0.191, 290.0, 1025.0);
+        let up: f64 = 0.63 * 5.0;
+        let cp = 0.7 * PI * 1.5 * 7.91;
+        let eps = up.atan2(cp);
+        let q = 0.5 * 1025.0 * p.disk_area_m2() * (up * up + cp * cp);
+        let ct = -0.833 + 1.02 * eps.cos() - 0.332 * eps.sin();
+        assert!((state.thrust_n - ct * q).abs() < 1e-6);
+        assert!((state.force.x_n - 0.809 * ct * q).abs() < 1e-6);
+        assert!((state.force.y_n + 0.03 * ct * q).abs() < 1e-6);
+        assert!((state.force.n_n_m - 0.015 * 290.0 * ct * q).abs() < 1e-4);
+    }
+
+    #[test]
+    fn astern_thrust_uses_the_minus_side_force() {
+        let p = tanker();
+        let state = p.evaluate(5.0, -1.0, 0.37, 0.191, 290.0, 1025.0);
+        assert!(state.thrust_n < 0.0);
+        assert!((state.force.y_n - 0.41 * state.thrust_n).abs() < 1e-6);
+        let rest = p.evaluate(0.0, 0.0, 0.37, 0.191, 290.0, 1025.0);
+        assert_eq!(rest.thrust_n, 0.0);
+        assert_eq!(rest.torque_n_m, 0.0);
+    }
+}

@@ -1,0 +1,307 @@
+//! Rudder forces with hull and propeller interaction, Eqs. (47)-(57).
+
+use super::{Force3, Velocity};
+use crate::ship::file::RudderFile;
+use crate::units::sign_or_plus;
+use std::f64::consts::PI;
+
+/// Lift and drag coefficients C_LR0, C_DR0 at u_p/ubar_R = 0 (Table 3), tabulated
+/// for 0..90 deg and extended by symmetry to all effective angles.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RudderTable {
+    pub delta_e_rad: Vec<f64>,
+    pub lift: Vec<f64>,
+    pub drag: Vec<f64>,
+}
+
+impl RudderTable {
+    /// (C_LR0, C_DR0) at delta_e in (-pi, pi]. Lift is odd and drag even in delta_e;
+    /// for flow from astern (|delta_e| > 90 deg) the table is mirrored:
+    /// C_L(d) = -C_L(180 deg - d), C_D(d) = C_D(180 deg - d).
+    pub fn coefficients(&self, delta_e_rad: f64) -> (f64, f64) {
+        let magnitude = delta_e_rad.abs().min(PI);
+        let (angle, lift_sign) = if magnitude <= 0.5 * PI {
+            (magnitude, 1.0)
+        } else {
+            (PI - magnitude, -1.0)
+        };
+        let (lift, drag) = self.interpolate(angle);
+        (lift * lift_sign * sign_or_plus(delta_e_rad), drag)
+    }
+
+    /// Linear interpolation in the table, held constant beyond its ends.
+    fn interpolate(&self, angle_rad: f64) -> (f64, f64) {
+        let points = &self.delta_e_rad;
+        let last = points.len().saturating_sub(1);
+        if points.is_empty() {
+            return (0.0, 0.0);
+        }
+        if angle_rad <= points[0] {
+            return (self.lift[0], self.drag[0]);
+        }
+        if angle_rad >= points[last] {
+            return (self.lift[last], self.drag[last]);
+        }
+        let upper = points.partition_point(|&p| p <= angle_rad).min(last);
+        let lower = upper - 1;
+        let fraction = (angle_rad - points[lower]) / (points[upper] - points[lower]);
+        let lerp = |values: &[f64]| values[lower] + fraction * (values[upper] - values[lower]);
+        (lerp(&self.lift), lerp(&self.drag))
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rudder {
+    pub area_m2: f64,
+    pub chord_m: f64,
+    pub in_slipstream: bool,
+    /// Longitudinal position x_R (negative aft of midship).
+    pub x_r_m: f64,
+    pub k_hr: f64,
+    pub k_pr: f64,
+    pub k_lr: f64,
+    pub k_dr: f64,
+    pub k_nr: f64,
+    pub table: RudderTable,
+}
+
+impl Rudder {
+    pub fn from_file(file: &RudderFile, length_m: f64) -> Self {
+        Self {
+            area_m2: file.A_R_m2,
+            chord_m: file.chord_m,
+            in_slipstream: file.in_slipstream,
+            x_r_m: file.x_R_bis * length_m,
+            k_hr: file.k_HR,
+            k_pr: file.k_PR,
+            k_lr: file.k_LR,
+            k_dr: file.k_DR,
+            k_nr: file.k_NR,
+            table: RudderTable {
+                delta_e_rad: file
+                    .table
+                    .delta_e_deg
+                    .iter()
+                    .map(|d| d.to_radians())
+                    .collect(),
+                lift: file.table.C_LR0.clone(),
+                drag: file.table.C_DR0.clone(),
+            },
+        }
+    }
+}
+
+/// What the propeller hands to the rudder: its inflow, thrust and size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PropellerWash {
+    pub inflow_m_s: f64,
+    pub thrust_n: f64,
+    pub diameter_m: f64,
+    pub disk_area_m2: f64,
+}
+
+/// The flow at the rudder and the forces it makes at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RudderState {
+    /// ubar_R of Eq. (54).
+    pub mean_axial_speed_m_s: f64,
+    /// v_R of Eq. (47).
+    pub transverse_speed_m_s: f64,
+    /// delta_e = delta + beta_R, wrapped to (-pi, pi].
+    pub effective_angle_rad: f64,
+    /// u_p / ubar_R clamped to [0, 1], the factor of Eqs. (55)-(57).
+    pub slipstream_ratio: f64,
+    pub lift_coefficient: f64,
+    pub drag_coefficient: f64,
+    pub force: Force3,
+}
+
+impl Rudder {
+    /// X_R, Y_R, N_R of Eqs. (47)-(57) at rudder angle delta (positive to port).
+    pub fn evaluate(
+        &self,
+        velocity: Velocity,
+        rudder_angle_rad: f64,
+        rudder_wake_fraction: f64,
+        wash: PropellerWash,
+        water_density_kg_m3: f64,
+    ) -> RudderState {
+        let Velocity {
+            u_m_s: u,
+            v_m_s: v,
+            r_rad_s: r,
+        } = velocity;
+        let s = sign_or_plus(u);
+        let u_p = wash.inflow_m_s;
+        // Eq. (47): hull-rectified flow at the rudder outside the slipstream.
+        let u_r = (1.0 - rudder_wake_fraction) * u;
+        let v_r = (v + r * self.x_r_m) * self.k_hr;
+        // Eqs. (51)-(53): slipstream speed and contracted diameter at the rudder.
+        let loading =
+            u_p * u_p + s * 2.0 * wash.thrust_n / (water_density_kg_m3 * wash.disk_area_m2);
+        let induced_far = s * loading.max(0.0).sqrt() - u_p;
+        let u_rp = u_p + ((self.k_pr - 0.5) * s + 0.5) * induced_far;
+        let slipstream_diameter = if u_rp == 0.0 {
+            wash.diameter_m
+        } else {
+            wash.diameter_m * ((u_p + 0.5 * induced_far) / u_rp).max(0.0).sqrt()
+        };
+        let slipstream_area = if self.in_slipstream {
+            self.area_m2.min(slipstream_diameter * self.chord_m)
+        } else {
+            0.0
+        };
+        // Eq. (54): area-weighted mean of u|u| over the rudder.
+        let mean_square = (slipstream_area * u_rp * u_rp.abs()
+            + (self.area_m2 - slipstream_area) * u_r * u_r.abs())
+            / self.area_m2;
+        let ubar_r = sign_or_plus(mean_square) * mean_square.abs().sqrt();
+        let beta_r = (-v_r).atan2(ubar_r);
+        let effective_angle = wrap_angle(rudder_angle_rad + beta_r);
+        let ratio = if ubar_r == 0.0 {
+            if u_p != 0.0 { 1.0 } else { 0.0 }
+        } else {
+            (u_p / ubar_r).clamp(0.0, 1.0)
+        };
+        // Eqs. (55)-(56).
+        let (lift0, drag0) = self.table.coefficients(effective_angle);
+        let lift = (1.0 + self.k_lr * ratio) * lift0;
+        let drag = (1.0 + self.k_dr * ratio) * drag0;
+        // Eqs. (48)-(49) and (57).
+        let dynamic = 0.5 * water_density_kg_m3 * self.area_m2 * (ubar_r * ubar_r + v_r * v_r);
+        let (sin_b, cos_b) = beta_r.sin_cos();
+        let x = dynamic * (lift * sin_b - drag * cos_b);
+        let y = dynamic * (lift * cos_b + drag * sin_b);
+        let n = (1.0 - self.k_nr * ratio) * y * self.x_r_m;
+        RudderState {
+            mean_axial_speed_m_s: ubar_r,
+            transverse_speed_m_s: v_r,
+            effective_angle_rad: effective_angle,
+            slipstream_ratio: ratio,
+            lift_coefficient: lift,
+            drag_coefficient: drag,
+            force: Force3::new(x, y, n),
+        }
+    }
+}
+
+/// Wraps an angle to (-pi, pi].
+pub fn wrap_angle(angle_rad: f64) -> f64 {
+    let wrapped = (angle_rad + PI).rem_euclid(2.0 * PI) - PI;
+    if wrapped <= -PI {
+        wrapped + 2.0 * PI
+    } else {
+        wrapped
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table() -> RudderTable {
+        RudderTable {
+            delta_e_rad: [0.0, 15.0, 30.0, 45.0, 50.0, 90.0]
+                .iter()
+                .map(|d: &f64| d.to_radians())
+                .collect(),
+            lift: vec![0.0, 0.2401, 0.4539, 0.5789, 0.296, 0.0329],
+            drag: vec![0.0, 0.0428, 0.1875, 0.425, 0.3057, 0.5096],
+        }
+    }
+
+    fn rudder() -> Rudder {
+        Rudder {
+            area_m2: 73.5,
+            chord_m: 7.15,
+            in_slipstream: true,
+            x_r_m: -145.0,
+            k_hr: 1.0,
+            k_pr: 0.87,
+            k_lr: 5.3,
+            k_dr: 2.5,
+            k_nr: 0.12,
+            table: table(),
+        }
+    }
+
+    #[test]
+    fn table_symmetries() {
+        let t = table();
+        let at = |deg: f64| t.coefficients(deg.to_radians());
+        let (l, d) = at(22.5);
+        assert!((l - 0.5 * (0.2401 + 0.4539)).abs() < 1e-12);
+        assert!((d - 0.5 * (0.0428 + 0.1875)).abs() < 1e-12);
+        assert_eq!(at(-22.5), (-l, d));
+        // Flow from astern: mirrored about 90 deg with the lift reversed.
+        let (l160, d160) = at(160.0);
+        let (l20, d20) = at(20.0);
+        assert!((l160 + l20).abs() < 1e-12 && (d160 - d20).abs() < 1e-12);
+        let (lm160, _) = at(-160.0);
+        assert!((lm160 - l20).abs() < 1e-12);
+        assert!((at(180.0).0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn wrap_angle_range() {
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-12);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-12);
+        assert!((wrap_angle(0.3) - 0.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn straight_ahead_slipstream_worked_by_hand() {
+        // u = 5 m/s, w_R = 0.37, u_p = 3.15, thrust 1 MN, delta = 10 deg to port.
+        let r = rudder();
+        let area0 = 0.25 * PI * 7.91 * 7.91;
+        let wash = PropellerWash {
+            inflow_m_s: 3.15,
+            thrust_n: 1.0e6,
+            diameter_m: 7.91,
+            disk_area_m2: area0,
+        };
+        let velocity = Velocity {
+            u_m_s: 5.0,
+            v_m_s: 0.0,
+            r_rad_s: 0.0,
+        };
+        let state = r.evaluate(velocity, 10f64.to_radians(), 0.37, wash, 1025.0);
+        let ua = (3.15f64 * 3.15 + 2.0e6 / (1025.0 * area0)).sqrt() - 3.15;
+        let urp = 3.15 + 0.87 * ua;
+        let drp = 7.91 * ((3.15 + 0.5 * ua) / urp).sqrt();
+        let arp = (drp * 7.15).min(73.5);
+        let s = (arp * urp * urp + (73.5 - arp) * 3.15 * 3.15) / 73.5;
+        let ubar = s.sqrt();
+        assert!((state.mean_axial_speed_m_s - ubar).abs() < 1e-12);
+        let ratio = 3.15 / ubar;
+        assert!((state.slipstream_ratio - ratio).abs() < 1e-12);
+        let cl0 = 0.2401 * 10.0 / 15.0;
+        let cd0 = 0.0428 * 10.0 / 15.0;
+        let q = 0.5 * 1025.0 * 73.5 * s;
+        assert!((state.force.y_n - q * (1.0 + 5.3 * ratio) * cl0).abs() < 1e-6);
+        assert!((state.force.x_n + q * (1.0 + 2.5 * ratio) * cd0).abs() < 1e-6);
+        let n = (1.0 - 0.12 * ratio) * state.force.y_n * -145.0;
+        assert!((state.force.n_n_m - n).abs() < 1e-4);
+        // Rudder to port pushes the stern to starboard: a yaw moment to port.
+        assert!(state.force.n_n_m < 0.0);
+    }
+
+    #[test]
+    fn outside_the_slipstream_only_hull_wake_counts() {
+        let mut r = rudder();
+        r.in_slipstream = false;
+        let wash = PropellerWash {
+            inflow_m_s: 3.15,
+            thrust_n: 1.0e6,
+            diameter_m: 7.91,
+            disk_area_m2: 49.1,
+        };
+        let velocity = Velocity {
+            u_m_s: 5.0,
+            v_m_s: 0.0,
+            r_rad_s: 0.0,
+        };
+        let state = r.evaluate(velocity, 0.0, 0.37, wash, 1025.0);
+        assert!((state.mean_axial_speed_m_s - 3.15).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,96 @@
+//! The self-propulsion point: the propeller rate that balances the surge force in steady
+//! straight motion, and the steam rate whose engine torque balances the propeller's.
+
+use std::f64::consts::PI;
+
+use thiserror::Error;
+
+use crate::condition::Condition;
+use crate::model::Velocity;
+use crate::model::forces::{self, ForceInputs};
+use crate::roots::find_root;
+use crate::ship::Ship;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SelfPropulsionPoint {
+    pub speed_m_s: f64,
+    pub shaft_rate_rps: f64,
+    pub thrust_n: f64,
+    pub propeller_torque_n_m: f64,
+    /// q* whose engine torque equals the propeller torque at this rate, Eq. (58).
+    pub steam_fraction: f64,
+    /// Delivered power as a fraction of the rated power.
+    pub power_fraction: f64,
+}
+
+#[derive(Debug, Error, PartialEq)]
+pub enum SelfPropulsionError {
+    #[error("no propeller rate up to {max_rpm:.0} RPM balances the resistance at {speed_kn:.2} kn")]
+    NoRate { speed_kn: f64, max_rpm: f64 },
+    #[error("the turbine cannot deliver the propeller torque at {rpm:.1} RPM with any steam rate")]
+    NoSteam { rpm: f64 },
+}
+
+/// Surge force in straight motion at speed u and shaft rate n, rudder amidships.
+fn surge_force_n(ship: &Ship, condition: Condition, speed_m_s: f64, shaft_rate_rps: f64) -> f64 {
+    let inputs = ForceInputs {
+        velocity: Velocity {
+            u_m_s: speed_m_s,
+            v_m_s: 0.0,
+            r_rad_s: 0.0,
+        },
+        shaft_rate_rps,
+        rudder_angle_rad: 0.0,
+    };
+    forces::evaluate(ship, condition.scale(), &inputs)
+        .total()
+        .x_n
+}
+
+/// Solves X(u, n) = 0 for n >= 0 at the given speed, then Eq. (58) for the steam rate.
+pub fn self_propulsion_point(
+    ship: &Ship,
+    condition: Condition,
+    speed_m_s: f64,
+) -> Result<SelfPropulsionPoint, SelfPropulsionError> {
+    let rated = ship.turbine.rated_rate_rps;
+    let surge = |n: f64| surge_force_n(ship, condition, speed_m_s, n);
+    // Widen the bracket up to ten times the rated rate before giving up.
+    let mut upper = rated;
+    while surge(upper) < 0.0 && upper < 10.0 * rated {
+        upper *= 1.5;
+    }
+    let tolerance = 1e-12 * rated;
+    let shaft_rate_rps = if speed_m_s == 0.0 {
+        0.0
+    } else {
+        find_root(surge, 0.0, upper, tolerance).ok_or(SelfPropulsionError::NoRate {
+            speed_kn: crate::units::m_s_to_knots(speed_m_s),
+            max_rpm: crate::units::rps_to_rpm(upper),
+        })?
+    };
+    let inputs = ForceInputs {
+        velocity: Velocity {
+            u_m_s: speed_m_s,
+            v_m_s: 0.0,
+            r_rad_s: 0.0,
+        },
+        shaft_rate_rps,
+        rudder_angle_rad: 0.0,
+    };
+    let state = forces::evaluate(ship, condition.scale(), &inputs).propeller_state;
+    let steam_fraction = ship
+        .turbine
+        .steam_fraction_for(state.torque_n_m, shaft_rate_rps)
+        .ok_or(SelfPropulsionError::NoSteam {
+            rpm: crate::units::rps_to_rpm(shaft_rate_rps),
+        })?;
+    Ok(SelfPropulsionPoint {
+        speed_m_s,
+        shaft_rate_rps,
+        thrust_n: state.thrust_n,
+        propeller_torque_n_m: state.torque_n_m,
+        steam_fraction,
+        power_fraction: 2.0 * PI * shaft_rate_rps * state.torque_n_m / ship.turbine.rated_power_w,
+    })
+}

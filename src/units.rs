@@ -1,0 +1,57 @@
+//! Unit conversions at the edges (files, CLI, UI). Everything inside is SI.
+
+/// Metres per second in one knot (1 kn = 1852 m per hour).
+pub const M_S_PER_KNOT: f64 = 1852.0 / 3600.0;
+/// Density of sea water used by the paper, kg/m^3.
+pub const WATER_DENSITY_KG_M3: f64 = 1025.0;
+/// Gravitational acceleration used by the paper, m/s^2.
+pub const GRAVITY_M_S2: f64 = 9.81;
+
+pub fn knots_to_m_s(speed_kn: f64) -> f64 {
+    speed_kn * M_S_PER_KNOT
+}
+
+pub fn m_s_to_knots(speed_m_s: f64) -> f64 {
+    speed_m_s / M_S_PER_KNOT
+}
+
+pub fn rpm_to_rps(rate_rpm: f64) -> f64 {
+    rate_rpm / 60.0
+}
+
+pub fn rps_to_rpm(rate_rps: f64) -> f64 {
+    rate_rps * 60.0
+}
+
+pub fn deg_to_rad(angle_deg: f64) -> f64 {
+    angle_deg.to_radians()
+}
+
+pub fn rad_to_deg(angle_rad: f64) -> f64 {
+    angle_rad.to_degrees()
+}
+
+/// Sign with sgn(0) = +1, the convention of Eqs. (29)-(31) and (51)-(52):
+/// at u = 0 every term it multiplies vanishes anyway.
+pub fn sign_or_plus(value: f64) -> f64 {
+    if value < 0.0 { -1.0 } else { 1.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn knots_round_trip() {
+        assert!((knots_to_m_s(15.0) - 7.716_666_666_666_667).abs() < 1e-12);
+        assert!((m_s_to_knots(knots_to_m_s(12.3)) - 12.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rpm_and_sign() {
+        assert_eq!(rpm_to_rps(90.0), 1.5);
+        assert_eq!(rps_to_rpm(1.5), 90.0);
+        assert_eq!(sign_or_plus(0.0), 1.0);
+        assert_eq!(sign_or_plus(-3.0), -1.0);
+    }
+}

@@ -1,0 +1,234 @@
+//! Reproduction of the paper's Table 4 (zigzags) and Table 5 (turning circles): every
+//! row is simulated and compared with the printed values, cell by cell.
+
+use rayon::prelude::*;
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::characteristics::Characteristics;
+use crate::condition::Condition;
+use crate::maneuver::turning::Turning;
+use crate::maneuver::zigzag::Zigzag;
+use crate::maneuver::{Maneuver, ManeuverError, RunSetup, simulate};
+use crate::ship::Ship;
+
+/// The paper's tables as shipped with Quadrant (copies of ../shared/reference).
+pub const TABLE4_CSV: &str = include_str!("../assets/reference/tanker_table4_zigzag.csv");
+pub const TABLE5_CSV: &str = include_str!("../assets/reference/tanker_table5_turning.csv");
+
+#[derive(Debug, Error)]
+pub enum ValidateError {
+    #[error("{origin}:{line}: {message}")]
+    Reference {
+        origin: String,
+        line: usize,
+        message: String,
+    },
+    #[error("{row}: {source}")]
+    Run {
+        row: String,
+        #[source]
+        source: ManeuverError,
+    },
+}
+
+/// One compared cell.
+#[derive(Debug, Clone, Serialize)]
+pub struct Cell {
+    pub column: String,
+    pub paper: f64,
+    pub simulated: Option<f64>,
+    /// |simulated - paper| / |paper| in percent; None where the run lacks the value.
+    pub abs_err_pct: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    /// The row's identifying columns, e.g. condition CPRM, delta_m_deg 20, psi_s_deg 20.
+    pub condition: String,
+    pub label: String,
+    pub cells: Vec<Cell>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct TableReport {
+    pub median_abs_err_pct: f64,
+    pub max_abs_err_pct: f64,
+    pub rows: Vec<Row>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ValidationReport {
+    pub table4: TableReport,
+    pub table5: TableReport,
+}
+
+/// A row of a reference table: the maneuver it describes and the printed values.
+struct ReferenceRow {
+    condition: Condition,
+    maneuver: Maneuver,
+    label: String,
+    values: Vec<(String, f64)>,
+}
+
+/// Reads a reference table whose first `keys` columns identify the run.
+fn read_reference(
+    csv_text: &str,
+    origin: &str,
+    keys: usize,
+    maneuver: impl Fn(&[f64]) -> Maneuver,
+) -> Result<Vec<ReferenceRow>, ValidateError> {
+    let mut reader = csv::Reader::from_reader(csv_text.as_bytes());
+    let fail = |line: usize, message: String| ValidateError::Reference {
+        origin: origin.to_string(),
+        line,
+        message,
+    };
+    let headers = reader
+        .headers()
+        .map_err(|e| fail(1, e.to_string()))?
+        .clone();
+    let mut rows = Vec::new();
+    for (index, record) in reader.records().enumerate() {
+        let line = index + 2;
+        let record = record.map_err(|e| fail(line, e.to_string()))?;
+        let condition: Condition = record
+            .get(0)
+            .unwrap_or_default()
+            .parse()
+            .map_err(|e: String| fail(line, format!("column `condition`: {e}")))?;
+        let mut numbers = Vec::new();
+        let mut values = Vec::new();
+        for (column, cell) in headers.iter().zip(record.iter()).skip(1) {
+            if cell.trim().is_empty() {
+                continue;
+            }
+            let value: f64 = cell
+                .trim()
+                .parse()
+                .map_err(|_| fail(line, format!("column `{column}`: `{cell}` is not a number")))?;
+            if numbers.len() < keys - 1 {
+                numbers.push(value);
+            } else {
+                values.push((column.to_string(), value));
+            }
+        }
+        if numbers.len() < keys - 1 {
+            return Err(fail(
+                line,
+                format!("the first {keys} columns must identify the run"),
+            ));
+        }
+        let label = headers
+            .iter()
+            .zip(record.iter())
+            .take(keys)
+            .map(|(h, v)| format!("{h}={v}"))
+            .collect::<Vec<_>>()
+            .join(" ");
+        rows.push(ReferenceRow {
+            condition,
+            maneuver: maneuver(&numbers),
+            label,
+            values,
+        });
+    }
+    Ok(rows)
+}
+
+fn compare(ship: &Ship, rows: Vec<ReferenceRow>) -> Result<TableReport, ValidateError> {
+    let compared: Result<Vec<Row>, ValidateError> = rows
+        .into_par_iter()
+        .map(|row| {
+            let setup = RunSetup::new(ship, row.condition, row.maneuver.clone());
+            let run = simulate(ship, &setup).map_err(|source| ValidateError::Run {
+                row: row.label.clone(),
+                source,
+            })?;
+            let columns = Characteristics::of(&run).columns();
+            let cells = row
+                .values
+                .iter()
+                .map(|(column, paper)| {
+                    let simulated = columns
+                        .iter()
+                        .find(|(name, _)| name == column)
+                        .and_then(|(_, v)| *v);
+                    Cell {
+                        column: column.clone(),
+                        paper: *paper,
+                        simulated,
+                        abs_err_pct: simulated.map(|s| 100.0 * (s - paper).abs() / paper.abs()),
+                    }
+                })
+                .collect();
+            Ok(Row {
+                condition: row.condition.to_string(),
+                label: row.label,
+                cells,
+            })
+        })
+        .collect();
+    let rows = compared?;
+    // A cell the simulation could not produce counts as an infinite error.
+    let mut errors: Vec<f64> = rows
+        .iter()
+        .flat_map(|r| {
+            r.cells
+                .iter()
+                .map(|c| c.abs_err_pct.unwrap_or(f64::INFINITY))
+        })
+        .collect();
+    errors.sort_by(f64::total_cmp);
+    Ok(TableReport {
+        median_abs_err_pct: median(&errors),
+        max_abs_err_pct: errors.last().copied().unwrap_or(0.0),
+        rows,
+    })
+}
+
+fn median(sorted: &[f64]) -> f64 {
+    match sorted.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => sorted[n / 2],
+        n => 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]),
+    }
+}
+
+/// The reference tables' text: Table 4 and Table 5, with the names used in messages.
+pub struct ReferenceTables<'a> {
+    pub table4: (&'a str, &'a str),
+    pub table5: (&'a str, &'a str),
+}
+
+impl Default for ReferenceTables<'static> {
+    fn default() -> Self {
+        Self {
+            table4: (TABLE4_CSV, "tanker_table4_zigzag.csv"),
+            table5: (TABLE5_CSV, "tanker_table5_turning.csv"),
+        }
+    }
+}
+
+/// Simulates every row of both tables for `ship` (the tanker).
+pub fn validate(
+    ship: &Ship,
+    tables: &ReferenceTables<'_>,
+) -> Result<ValidationReport, ValidateError> {
+    let zigzags = read_reference(tables.table4.0, tables.table4.1, 3, |k| {
+        Maneuver::Zigzag(Zigzag {
+            rudder_angle_rad: k[0].to_radians(),
+            heading_switch_rad: k[1].to_radians(),
+        })
+    })?;
+    let turns = read_reference(tables.table5.0, tables.table5.1, 2, |k| {
+        Maneuver::Turning(Turning {
+            rudder_angle_rad: k[0].to_radians(),
+        })
+    })?;
+    let (table4, table5) = rayon::join(|| compare(ship, zigzags), || compare(ship, turns));
+    Ok(ValidationReport {
+        table4: table4?,
+        table5: table5?,
+    })
+}
