@@ -49,7 +49,7 @@ struct ShipArgs {
     #[arg(long, value_parser = parse_condition)]
     condition: Condition,
     /// Approach speed in knots; the ship file's if omitted.
-    #[arg(long = "speed-kn", value_name = "U", value_parser = parse_speed)]
+    #[arg(long = "speed-kn", value_name = "U", value_parser = parse_speed, allow_hyphen_values = true)]
     speed_kn: Option<f64>,
 }
 
@@ -92,23 +92,19 @@ fn print_json(value: &impl serde::Serialize) -> Result<(), String> {
     Ok(())
 }
 
-/// Clap's multi-line error as one line: the message and any tip.
+/// Clap's multi-line error as one line: its message, any listed arguments and tips,
+/// without the usage block.
 fn one_line_clap_error(error: &clap::Error) -> String {
     let rendered = error.render().to_string();
-    let mut parts = rendered.lines().map(str::trim).filter(|l| {
-        !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information")
-    });
-    let first = parts
-        .next()
-        .unwrap_or("error: invalid arguments")
-        .to_string();
-    let first = first.strip_prefix("error: ").unwrap_or(&first).to_string();
-    let tips: Vec<&str> = parts.filter(|l| l.starts_with("tip:")).collect();
-    if tips.is_empty() {
-        first
-    } else {
-        format!("{first} ({}); see --help", tips.join("; "))
-    }
+    let message = rendered
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ");
+    let message = message.strip_prefix("error: ").unwrap_or(&message);
+    format!("{message} (see --help)")
 }
 
 pub fn main() -> ExitCode {

@@ -18,7 +18,7 @@ pub struct RunArgs {
     #[arg(long, value_name = "SPEC", value_parser = Maneuver::parse)]
     maneuver: Maneuver,
     /// Fixed duration in seconds; by default the run ends when its characteristics are complete.
-    #[arg(long, value_name = "S")]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<f64>,
     /// Write the time history and force breakdown to this CSV file.
     #[arg(long, value_name = "FILE")]

@@ -140,10 +140,18 @@ impl ControlSchedule {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// The controls at `time_s`, right-continuous at breakpoints.
     pub fn at(&self, time_s: f64) -> Controls {
+        self.at_in_piece(time_s, time_s)
+    }
+
+    /// The controls at `time_s` under the law in force at `piece_time_s`: a step's last
+    /// Runge-Kutta stage, at the breakpoint that ends it, still needs the step's rate of
+    /// shaft change, not the next one's.
+    pub fn at_in_piece(&self, time_s: f64, piece_time_s: f64) -> Controls {
         let shaft = match &self.engine {
             EngineSetting::Rate(ramp) => ShaftDrive::Rate {
-                shaft_acceleration_rps2: ramp.slope_at(time_s),
+                shaft_acceleration_rps2: ramp.slope_at(piece_time_s),
             },
             EngineSetting::Steam(ramp) => ShaftDrive::Steam {
                 steam_fraction: ramp.value_at(time_s),

@@ -171,9 +171,14 @@ impl<'a> Simulator<'a> {
             }
             ShipState::from_array(&out)
         };
-        let k2 = self.derivative_at(t + 0.5 * h, &shifted(&k1, 0.5 * h)).rate;
-        let k3 = self.derivative_at(t + 0.5 * h, &shifted(&k2, 0.5 * h)).rate;
-        let k4 = self.derivative_at(t + h, &shifted(&k3, h)).rate;
+        let middle = t + 0.5 * h;
+        let stage = |time_s: f64, state: &ShipState| {
+            let controls = self.controls.at_in_piece(time_s, middle);
+            motion::derivative(self.ship, self.scale, state, &controls).rate
+        };
+        let k2 = stage(middle, &shifted(&k1, 0.5 * h));
+        let k3 = stage(middle, &shifted(&k2, 0.5 * h));
+        let k4 = stage(t + h, &shifted(&k3, h));
         let mut out = y;
         for i in 0..STATE_LEN {
             out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);

@@ -1,0 +1,233 @@
+//! The command line: outputs in the documented form, every error one line and non-zero.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn quadrant() -> Command {
+    let mut command = match Command::cargo_bin("quadrant") {
+        Ok(c) => c,
+        Err(e) => panic!("{e}"),
+    };
+    command.current_dir(env!("CARGO_MANIFEST_DIR"));
+    command
+}
+
+/// Runs and returns (status code, stdout, stderr).
+fn output(args: &[&str]) -> (i32, String, String) {
+    let out = quadrant().args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn assert_one_line_error(args: &[&str], needle: &str) {
+    let (code, stdout, stderr) = output(args);
+    assert_ne!(code, 0, "{args:?} succeeded");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    assert!(stderr.starts_with("error: "), "{stderr}");
+    assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(stdout.is_empty(), "{stdout}");
+}
+
+#[test]
+fn spp_json_gives_the_ship_point() {
+    let (code, stdout, _) = output(&[
+        "spp",
+        "--ship",
+        "ships/tanker.toml",
+        "--condition",
+        "csrs",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let n = json["n_rpm"].as_f64().unwrap();
+    assert!((n - 85.8).abs() <= 0.1, "{n}");
+    assert!((json["steam_fraction"].as_f64().unwrap() - 0.79).abs() <= 0.01);
+    assert!((json["power_fraction"].as_f64().unwrap() - 0.76).abs() <= 0.01);
+    assert!(json["thrust_kn"].as_f64().unwrap() > 1000.0);
+}
+
+#[test]
+fn run_json_is_a_flat_object_of_table_columns() {
+    let (code, stdout, _) = output(&[
+        "run",
+        "--condition",
+        "csrs",
+        "--maneuver",
+        "turning:-35",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let tactical = json["tactical_diameter_m"].as_f64().unwrap();
+    // Table 5, CSRS -35 deg: 1167 m.
+    assert!((tactical - 1167.0).abs() < 0.01 * 1167.0, "{tactical}");
+    let (_, stdout, _) = output(&[
+        "run",
+        "--condition",
+        "csrs",
+        "--maneuver",
+        "crashback:-35",
+        "--json",
+    ]);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    for key in [
+        "stop_time_s",
+        "head_reach_m",
+        "lateral_deviation_m",
+        "heading_change_deg",
+        "track_reach_m",
+    ] {
+        assert!(json[key].as_f64().is_some(), "{key} in {json}");
+    }
+}
+
+#[test]
+fn run_writes_the_time_history_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("zigzag.csv");
+    let path_text = path.to_str().unwrap();
+    let (code, _, stderr) = output(&[
+        "run",
+        "--condition",
+        "cprm",
+        "--maneuver",
+        "zigzag:20/20",
+        "--duration",
+        "100",
+        "--csv",
+        path_text,
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(
+        header
+            .starts_with("t_s,x0_m,y0_m,psi_deg,u_m_s,v_m_s,r_deg_s,n_rpm,delta_deg,U_kn,beta_deg")
+    );
+    for column in ["X_HL_kN", "Y_HC_kN", "N_R_kNm", "X_RT_kN", "thrust_kN"] {
+        assert!(
+            header.split(',').any(|c| c == column),
+            "{column} missing in {header}"
+        );
+    }
+    let last = text.lines().last().unwrap();
+    assert!(last.starts_with("100,"), "{last}");
+    // 15 kn at the start, rudder moving to starboard at 2.32 deg/s.
+    let second: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
+    assert!((second[9].parse::<f64>().unwrap() - 15.0).abs() < 0.01);
+    assert!((second[8].parse::<f64>().unwrap() + 0.25 * 2.32).abs() < 1e-9);
+}
+
+#[test]
+fn orders_files_run() {
+    quadrant()
+        .args([
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:assets/orders/crashback_hard_starboard.toml",
+            "--json",
+        ])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("\"t_s\": 1200"));
+}
+
+#[test]
+fn errors_are_one_line() {
+    assert_one_line_error(&["spp", "--condition", "xyz"], "cprm, cprs, csrs");
+    assert_one_line_error(&["spp"], "--condition");
+    assert_one_line_error(&["bogus"], "bogus");
+    assert_one_line_error(
+        &["run", "--condition", "csrs", "--maneuver", "zigzag:20"],
+        "zigzag:DELTA/PSI",
+    );
+    assert_one_line_error(
+        &["run", "--condition", "csrs", "--maneuver", "turning:-45"],
+        "40.0 deg",
+    );
+    assert_one_line_error(
+        &["run", "--condition", "cprm", "--maneuver", "crashback:0"],
+        "csrs",
+    );
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:nope.toml",
+        ],
+        "nope.toml",
+    );
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:assets/orders/turn_then_stop.toml",
+        ],
+        "rpm order",
+    );
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--ship", "missing.toml"],
+        "missing.toml",
+    );
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--speed-kn", "-3"],
+        "0 to 60",
+    );
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--duration",
+            "-5",
+        ],
+        "duration",
+    );
+    assert_one_line_error(&["validate", "--reference", "/nonexistent"], "/nonexistent");
+}
+
+#[test]
+fn a_bad_ship_file_names_file_line_and_field() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/ships/tanker.toml")).unwrap();
+    let bad = text.replace("D_m = 7.91", "D_m = 0.0");
+    let line = bad
+        .lines()
+        .position(|l| l.starts_with("D_m = 0.0"))
+        .unwrap()
+        + 1;
+    std::fs::write(&path, bad).unwrap();
+    let path_text = path.to_str().unwrap();
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--ship", path_text],
+        &format!("bad.toml:{line}:"),
+    );
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--ship", path_text],
+        "propeller.D_m",
+    );
+}
+
+#[test]
+fn help_succeeds() {
+    quadrant()
+        .arg("--help")
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("validate"));
+}
