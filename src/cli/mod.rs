@@ -5,6 +5,7 @@ mod run;
 mod spp;
 mod validate;
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -84,12 +85,11 @@ fn load_ship(path: Option<&Path>) -> Result<Ship, String> {
     Ok(Ship::from_file(&file))
 }
 
-/// Prints JSON to stdout.
-fn print_json(value: &impl serde::Serialize) -> Result<(), String> {
+/// Pretty JSON with a final newline.
+fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
     let text =
         serde_json::to_string_pretty(value).map_err(|e| format!("cannot write JSON: {e}"))?;
-    println!("{text}");
-    Ok(())
+    Ok(text + "\n")
 }
 
 /// Clap's multi-line error as one line: its message, any listed arguments and tips,
@@ -126,7 +126,20 @@ pub fn main() -> ExitCode {
         Command::Run(args) => run::run(args),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(text) => {
+            // A closed pipe (`quadrant validate | head`) is not an error worth a message.
+            let mut stdout = std::io::stdout().lock();
+            match stdout
+                .write_all(text.as_bytes())
+                .and_then(|()| stdout.flush())
+            {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write to standard output: {e}");
+                    ExitCode::FAILURE
+                }
+                _ => ExitCode::SUCCESS,
+            }
+        }
         Err(message) => {
             eprintln!("error: {}", message.replace('\n', " "));
             ExitCode::FAILURE

@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use super::{ShipArgs, print_json};
+use std::fmt::Write;
+
+use super::{ShipArgs, to_json};
 use crate::atomic_write::write_atomically;
 use crate::characteristics::Characteristics;
 use crate::history_csv;
@@ -28,7 +30,7 @@ pub struct RunArgs {
     json: bool,
 }
 
-pub fn run(args: RunArgs) -> Result<(), String> {
+pub fn run(args: RunArgs) -> Result<String, String> {
     let ship = args.ship.load()?;
     let max_helm = args.maneuver.max_helm_rad();
     if max_helm > ship.steering_gear.max_angle_rad + 1e-12 {
@@ -74,9 +76,11 @@ pub fn run(args: RunArgs) -> Result<(), String> {
                 )
             })
             .collect();
-        return print_json(&object);
+        return to_json(&object);
     }
-    println!(
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
         "{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
         ship.name,
         setup.condition,
@@ -86,7 +90,7 @@ pub fn run(args: RunArgs) -> Result<(), String> {
     );
     for (name, value) in columns {
         let shown = value.map_or("-".to_string(), |v| format!("{v:.3}"));
-        println!("  {name:<22} {shown:>12}");
+        let _ = writeln!(out, "  {name:<22} {shown:>12}");
     }
-    Ok(())
+    Ok(out)
 }

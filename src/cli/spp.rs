@@ -2,7 +2,9 @@
 
 use serde::Serialize;
 
-use super::{ShipArgs, print_json};
+use std::fmt::Write;
+
+use super::{ShipArgs, to_json};
 use crate::self_propulsion::self_propulsion_point;
 use crate::units::{m_s_to_knots, rps_to_rpm};
 
@@ -26,7 +28,7 @@ struct SppReport {
     torque_knm: f64,
 }
 
-pub fn run(args: SppArgs) -> Result<(), String> {
+pub fn run(args: SppArgs) -> Result<String, String> {
     let ship = args.ship.load()?;
     let speed = args.ship.approach_speed_m_s(&ship);
     let point =
@@ -41,16 +43,26 @@ pub fn run(args: SppArgs) -> Result<(), String> {
         torque_knm: point.propeller_torque_n_m * 1e-3,
     };
     if args.json {
-        return print_json(&report);
+        return to_json(&report);
     }
-    println!(
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
         "{} self-propulsion point, {} at {:.2} kn",
         ship.name, report.condition, report.speed_kn
     );
-    println!("  propeller rate   {:8.2} RPM", report.n_rpm);
-    println!("  steam            {:8.3} of rated", report.steam_fraction);
-    println!("  power            {:8.3} of rated", report.power_fraction);
-    println!("  thrust           {:8.1} kN", report.thrust_kn);
-    println!("  torque           {:8.1} kN m", report.torque_knm);
-    Ok(())
+    let _ = writeln!(out, "  propeller rate   {:8.2} RPM", report.n_rpm);
+    let _ = writeln!(
+        out,
+        "  steam            {:8.3} of rated",
+        report.steam_fraction
+    );
+    let _ = writeln!(
+        out,
+        "  power            {:8.3} of rated",
+        report.power_fraction
+    );
+    let _ = writeln!(out, "  thrust           {:8.1} kN", report.thrust_kn);
+    let _ = writeln!(out, "  torque           {:8.1} kN m", report.torque_knm);
+    Ok(out)
 }

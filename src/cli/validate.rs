@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use super::{load_ship, print_json};
+use std::fmt::Write;
+
+use super::{load_ship, to_json};
 use crate::validate::{ReferenceTables, TableReport, validate};
 
 #[derive(Debug, clap::Args)]
@@ -22,7 +24,7 @@ fn read(dir: &std::path::Path, name: &str) -> Result<String, String> {
         .map_err(|e| format!("{}: cannot read reference table: {e}", path.display()))
 }
 
-pub fn run(args: ValidateArgs) -> Result<(), String> {
+pub fn run(args: ValidateArgs) -> Result<String, String> {
     let ship = load_ship(None)?;
     let report = match &args.reference {
         None => validate(&ship, &ReferenceTables::default()),
@@ -45,21 +47,23 @@ pub fn run(args: ValidateArgs) -> Result<(), String> {
     }
     .map_err(|e| e.to_string())?;
     if args.json {
-        return print_json(&report);
+        return to_json(&report);
     }
-    print_table("Table 4, zigzag maneuvers", &report.table4);
-    println!();
-    print_table("Table 5, turning circles", &report.table5);
-    Ok(())
+    let mut out = String::new();
+    print_table(&mut out, "Table 4, zigzag maneuvers", &report.table4);
+    out.push('\n');
+    print_table(&mut out, "Table 5, turning circles", &report.table5);
+    Ok(out)
 }
 
-fn print_table(title: &str, table: &TableReport) {
-    println!(
+fn print_table(out: &mut String, title: &str, table: &TableReport) {
+    let _ = writeln!(
+        out,
         "{title}: median |error| {:.2} %, max {:.2} %",
         table.median_abs_err_pct, table.max_abs_err_pct
     );
     for row in &table.rows {
-        println!("  {}", row.label);
+        let _ = writeln!(out, "  {}", row.label);
         for cell in &row.cells {
             let simulated = cell
                 .simulated
@@ -67,7 +71,8 @@ fn print_table(title: &str, table: &TableReport) {
             let error = cell
                 .abs_err_pct
                 .map_or("-".to_string(), |e| format!("{e:.2} %"));
-            println!(
+            let _ = writeln!(
+                out,
                 "    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
                 cell.column, cell.paper, simulated, error
             );

@@ -1,0 +1,66 @@
+//! Speed of the core: one force evaluation, a 600 s zigzag, a turning circle to steady
+//! state, and the whole validation set. Run: cargo bench --bench simulation
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use quadrant::condition::Condition;
+use quadrant::maneuver::{Maneuver, RunSetup, simulate};
+use quadrant::model::Velocity;
+use quadrant::model::forces::{ForceInputs, evaluate};
+use quadrant::ship::io::parse_ship_file;
+use quadrant::ship::{Scale, Ship};
+use quadrant::validate::{ReferenceTables, validate};
+
+fn tanker() -> Ship {
+    let text = include_str!("../ships/tanker.toml");
+    match parse_ship_file(text, "ships/tanker.toml") {
+        Ok(file) => Ship::from_file(&file),
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn benches(c: &mut Criterion) {
+    let ship = tanker();
+    let inputs = ForceInputs {
+        velocity: Velocity {
+            u_m_s: 6.0,
+            v_m_s: -0.8,
+            r_rad_s: 0.004,
+        },
+        shaft_rate_rps: 1.4,
+        rudder_angle_rad: -0.35,
+    };
+    c.bench_function("force evaluation", |b| {
+        b.iter(|| evaluate(black_box(&ship), Scale::Ship, black_box(&inputs)))
+    });
+
+    let zigzag = match Maneuver::parse("zigzag:20/20") {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    let mut setup = RunSetup::new(&ship, Condition::Csrs, zigzag);
+    setup.duration_s = Some(600.0);
+    c.bench_function("zigzag 20/20, 600 s", |b| {
+        b.iter(|| simulate(&ship, black_box(&setup)))
+    });
+
+    let turn = match Maneuver::parse("turning:-35") {
+        Ok(m) => m,
+        Err(e) => panic!("{e}"),
+    };
+    let setup = RunSetup::new(&ship, Condition::Csrs, turn);
+    c.bench_function("turning circle -35 deg to steady state", |b| {
+        b.iter(|| simulate(&ship, black_box(&setup)))
+    });
+
+    let mut group = c.benchmark_group("validate");
+    group.sample_size(10);
+    group.bench_function("Tables 4 and 5", |b| {
+        b.iter(|| validate(&ship, &ReferenceTables::default()))
+    });
+    group.finish();
+}
+
+criterion_group!(simulation, benches);
+criterion_main!(simulation);
