@@ -14,13 +14,29 @@ pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = parent_dir(path);
     let mut tmp = NamedTempFile::new_in(dir)?;
     tmp.write_all(bytes)?;
-    if let Ok(meta) = std::fs::metadata(path) {
-        tmp.as_file().set_permissions(meta.permissions())?;
+    match std::fs::metadata(path) {
+        Ok(meta) => tmp.as_file().set_permissions(meta.permissions())?,
+        Err(_) => set_new_file_permissions(tmp.as_file())?,
     }
     tmp.as_file().sync_all()?;
     tmp.persist(path).map_err(|e| e.error)?;
     sync_dir(dir);
     Ok(())
+}
+
+/// A new file is readable by all, like one made by an editor (the temporary file
+/// starts private).
+fn set_new_file_permissions(file: &std::fs::File) -> std::io::Result<()> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        file.set_permissions(std::fs::Permissions::from_mode(0o644))
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = file;
+        Ok(())
+    }
 }
 
 /// The directory holding `path`; `.` for a bare file name.
@@ -58,6 +74,12 @@ mod tests {
         let dir = tempfile::tempdir()?;
         let path = dir.path().join("out.txt");
         write_atomically(&path, b"first")?;
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&path)?.permissions().mode() & 0o777;
+            assert_eq!(mode, 0o644);
+        }
         write_atomically(&path, b"second")?;
         assert_eq!(std::fs::read(&path)?, b"second");
         // Only the target remains: no temporary files left behind.

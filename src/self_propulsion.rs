@@ -31,9 +31,9 @@ pub enum SelfPropulsionError {
     NoSteam { rpm: f64 },
 }
 
-/// Surge force in straight motion at speed u and shaft rate n, rudder amidships.
-fn surge_force_n(ship: &Ship, condition: Condition, speed_m_s: f64, shaft_rate_rps: f64) -> f64 {
-    let inputs = ForceInputs {
+/// Steady straight motion at speed u and shaft rate n, rudder amidships.
+fn straight_ahead(speed_m_s: f64, shaft_rate_rps: f64) -> ForceInputs {
+    ForceInputs {
         velocity: Velocity {
             u_m_s: speed_m_s,
             v_m_s: 0.0,
@@ -41,10 +41,7 @@ fn surge_force_n(ship: &Ship, condition: Condition, speed_m_s: f64, shaft_rate_r
         },
         shaft_rate_rps,
         rudder_angle_rad: 0.0,
-    };
-    forces::evaluate(ship, condition.scale(), &inputs)
-        .total()
-        .x_n
+    }
 }
 
 /// Solves X(u, n) = 0 for n >= 0 at the given speed, then Eq. (58) for the steam rate.
@@ -54,7 +51,11 @@ pub fn self_propulsion_point(
     speed_m_s: f64,
 ) -> Result<SelfPropulsionPoint, SelfPropulsionError> {
     let rated = ship.turbine.rated_rate_rps;
-    let surge = |n: f64| surge_force_n(ship, condition, speed_m_s, n);
+    let surge = |n: f64| {
+        forces::evaluate(ship, condition.scale(), &straight_ahead(speed_m_s, n))
+            .total()
+            .x_n
+    };
     // Widen the bracket up to ten times the rated rate before giving up.
     let mut upper = rated;
     while surge(upper) < 0.0 && upper < 10.0 * rated {
@@ -69,15 +70,7 @@ pub fn self_propulsion_point(
             max_rpm: crate::units::rps_to_rpm(upper),
         })?
     };
-    let inputs = ForceInputs {
-        velocity: Velocity {
-            u_m_s: speed_m_s,
-            v_m_s: 0.0,
-            r_rad_s: 0.0,
-        },
-        shaft_rate_rps,
-        rudder_angle_rad: 0.0,
-    };
+    let inputs = straight_ahead(speed_m_s, shaft_rate_rps);
     let state = forces::evaluate(ship, condition.scale(), &inputs).propeller_state;
     let steam_fraction = ship
         .turbine

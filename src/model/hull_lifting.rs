@@ -1,11 +1,14 @@
 //! Hull lifting forces, Eqs. (29)-(31): the hull as a low-aspect-ratio wing whose
 //! effective angle of attack combines drift and yaw (Eq. (28)).
 
+use serde::{Deserialize, Serialize};
+
 use super::{Force3, HullGeometry, Velocity};
-use crate::ship::file::HullLiftingFile;
 use crate::units::sign_or_plus;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The parameters of Eqs. (29)-(31); dimensionless, so the ship file stores them as is.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HullLifting {
     pub c: f64,
     pub c_prime: f64,
@@ -14,20 +17,6 @@ pub struct HullLifting {
     pub e: f64,
     pub e_prime: f64,
     pub k: f64,
-}
-
-impl From<&HullLiftingFile> for HullLifting {
-    fn from(file: &HullLiftingFile) -> Self {
-        Self {
-            c: file.c,
-            c_prime: file.c_prime,
-            d: file.d,
-            d_prime: file.d_prime,
-            e: file.e,
-            e_prime: file.e_prime,
-            k: file.k,
-        }
-    }
 }
 
 impl HullLifting {

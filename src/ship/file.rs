@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::model::hull_lifting::HullLifting;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShipFile {
@@ -13,7 +15,8 @@ pub struct ShipFile {
     pub approach_speed_kn: f64,
     pub dimensions: Dimensions,
     pub ideal_fluid: IdealFluidFile,
-    pub hull_lifting: HullLiftingFile,
+    /// Eqs. (29)-(31).
+    pub hull_lifting: HullLifting,
     pub cross_flow: CrossFlowFile,
     pub resistance: ResistanceFile,
     pub wake: WakeFile,
@@ -52,19 +55,6 @@ pub struct IdealFluidFile {
     pub Y_rd_bis: f64,
     pub N_rd_bis: f64,
     pub N_vd_bis: f64,
-}
-
-/// Hull lifting parameters of Eqs. (29)-(31).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HullLiftingFile {
-    pub c: f64,
-    pub c_prime: f64,
-    pub d: f64,
-    pub d_prime: f64,
-    pub e: f64,
-    pub e_prime: f64,
-    pub k: f64,
 }
 
 /// Cross-flow drag polynomial of Eq. (35).

@@ -74,7 +74,7 @@ impl Ship {
             yaw_inertia_kg_m2: mass_kg * d.kzz_m * d.kzz_m,
             x_g_m: d.LCB_m,
             ideal_fluid: IdealFluid::from_bis(&file.ideal_fluid, mass_kg, d.Lpp_m),
-            hull_lifting: HullLifting::from(&file.hull_lifting),
+            hull_lifting: file.hull_lifting,
             cross_flow: CrossFlow::from(&file.cross_flow),
             resistance_model: Resistance::from(&file.resistance.model),
             resistance_ship: Resistance::from(&file.resistance.ship),
