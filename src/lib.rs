@@ -11,6 +11,8 @@ pub mod history_csv;
 pub mod machinery;
 pub mod maneuver;
 pub mod model;
+#[cfg(feature = "plot")]
+pub mod plot;
 pub mod roots;
 pub mod self_propulsion;
 pub mod ship;

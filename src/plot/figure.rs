@@ -1,0 +1,165 @@
+//! A figure described in data coordinates: panels with axes, line series, filled
+//! shapes and legends. Layout turns it into a [`crate::plot::scene::Scene`] at any size.
+
+use super::color::Color;
+
+/// The paper's line styles (Figs. 5-10) and markers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dash {
+    Solid,
+    LongDash,
+    ShortDash,
+    DashDot,
+    Dotted,
+}
+
+impl Dash {
+    /// On-off lengths in multiples of the line width (a repeating pattern); empty for solid.
+    pub fn pattern(self) -> &'static [f64] {
+        match self {
+            Dash::Solid => &[],
+            Dash::LongDash => &[9.0, 4.0],
+            Dash::ShortDash => &[4.0, 3.0],
+            Dash::DashDot => &[8.0, 3.0, 1.5, 3.0],
+            Dash::Dotted => &[1.5, 2.5],
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LineStyle {
+    pub color: Color,
+    /// Width in pixels at the reference size of 1200x800 (scaled with the figure).
+    pub width: f64,
+    pub dash: Dash,
+}
+
+impl LineStyle {
+    pub fn solid(color: Color) -> Self {
+        Self {
+            color,
+            width: 2.0,
+            dash: Dash::Solid,
+        }
+    }
+
+    pub fn dashed(color: Color, dash: Dash) -> Self {
+        Self {
+            dash,
+            ..Self::solid(color)
+        }
+    }
+}
+
+/// A curve through data points. Non-finite points break it into separate pieces.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text; empty for none.
+    pub label: String,
+    pub points: Vec<[f64; 2]>,
+    pub style: LineStyle,
+}
+
+/// A closed filled polygon in data coordinates (a ship outline), optionally outlined.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shape {
+    pub points: Vec<[f64; 2]>,
+    pub fill: Color,
+    pub outline: Option<LineStyle>,
+}
+
+/// An arrow from `from` to `to` in data coordinates, with a text at its tail.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Arrow {
+    pub from: [f64; 2],
+    pub to: [f64; 2],
+    pub style: LineStyle,
+    pub label: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Label with its unit, e.g. "beta (deg)".
+    pub label: String,
+    /// Fixed range; None fits the data with a margin and rounds to ticks.
+    pub range: Option<[f64; 2]>,
+}
+
+impl Axis {
+    pub fn new(label: impl Into<String>) -> Self {
+        Self {
+            label: label.into(),
+            range: None,
+        }
+    }
+
+    pub fn with_range(label: impl Into<String>, from: f64, to: f64) -> Self {
+        Self {
+            label: label.into(),
+            range: Some([from, to]),
+        }
+    }
+}
+
+/// Where a panel's legend goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPosition {
+    None,
+    TopLeft,
+    TopRight,
+    BottomLeft,
+    BottomRight,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Panel {
+    pub title: String,
+    pub x: Axis,
+    pub y: Axis,
+    /// One data unit is the same length on both axes (trajectories).
+    pub equal_scale: bool,
+    pub series: Vec<Series>,
+    pub shapes: Vec<Shape>,
+    pub arrows: Vec<Arrow>,
+    /// Horizontal reference lines (e.g. the mean of Fig. 8, zero lines).
+    pub reference_lines: Vec<(f64, LineStyle)>,
+    pub legend: LegendPosition,
+}
+
+impl Panel {
+    pub fn new(title: impl Into<String>, x: Axis, y: Axis) -> Self {
+        Self {
+            title: title.into(),
+            x,
+            y,
+            equal_scale: false,
+            series: Vec::new(),
+            shapes: Vec::new(),
+            arrows: Vec::new(),
+            reference_lines: Vec::new(),
+            legend: LegendPosition::TopRight,
+        }
+    }
+}
+
+/// Panels on a grid, filled row by row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub title: String,
+    pub columns: usize,
+    pub panels: Vec<Panel>,
+}
+
+impl Figure {
+    pub fn new(title: impl Into<String>, columns: usize, panels: Vec<Panel>) -> Self {
+        Self {
+            title: title.into(),
+            columns: columns.max(1),
+            panels,
+        }
+    }
+
+    pub fn rows(&self) -> usize {
+        self.panels.len().div_ceil(self.columns)
+    }
+}

@@ -1,0 +1,1 @@
+//! The paper's figures, built from a ship's current coefficients and from runs.
