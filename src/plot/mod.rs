@@ -1,10 +1,17 @@
 //! The plot engine: figures described in data coordinates ([`figure`]), laid out into
 //! pixel-space scenes ([`layout`], [`scene`]), tessellated with lyon into triangle
-//! meshes ([`tessellate`]) drawn by wgpu ([`gpu`], [`offscreen`]), and written as SVG
-//! ([`svg`]) from the same scene. Depends on the core, never the reverse.
+//! meshes ([`tessellate`]) drawn by wgpu, and written as SVG ([`svg`]) from the same
+//! scene. Depends on the core, never the reverse.
 
+pub mod clip;
 pub mod color;
+pub mod dash;
 pub mod figure;
 pub mod figures;
+pub mod font;
+pub mod layout;
 pub mod mesh;
 pub mod scene;
+pub mod svg;
+pub mod tessellate;
+pub mod ticks;

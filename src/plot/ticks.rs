@@ -1,0 +1,136 @@
+//! Axis ticks at round numbers (1, 2, 2.5 or 5 times a power of ten) and their labels.
+
+/// Tick positions over an axis range, and the decimals their labels need.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ticks {
+    pub values: Vec<f64>,
+    pub step: f64,
+    pub decimals: usize,
+}
+
+/// The round step nearest to `rough` from above: 1, 2, 2.5, 5 or 10 times 10^k.
+pub fn nice_step(rough: f64) -> f64 {
+    if !(rough.is_finite() && rough > 0.0) {
+        return 1.0;
+    }
+    let magnitude = 10f64.powf(rough.log10().floor());
+    let mantissa = rough / magnitude;
+    let nice = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .into_iter()
+        .find(|&m| m >= mantissa - 1e-9)
+        .unwrap_or(10.0);
+    nice * magnitude
+}
+
+/// Decimals that show every multiple of `step` exactly (2.5 needs one more than 5).
+fn decimals_for(step: f64) -> usize {
+    (0..10)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d as i32);
+            (scaled - scaled.round()).abs() < 1e-6 * scaled.max(1.0)
+        })
+        .unwrap_or(10)
+}
+
+/// k times `step`, rounded to the step's decimals so that 3 x 0.2 is 0.6.
+fn multiple(k: i64, step: f64, decimals: usize) -> f64 {
+    let factor = 10f64.powi(decimals as i32);
+    let value = (k as f64 * step * factor).round() / factor;
+    if value == 0.0 { 0.0 } else { value }
+}
+
+/// About `target` ticks inside [from, to] (either order).
+pub fn ticks(from: f64, to: f64, target: usize) -> Ticks {
+    let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
+    let span = hi - lo;
+    if !(span.is_finite() && span > 0.0) {
+        return Ticks {
+            values: if lo.is_finite() { vec![lo] } else { Vec::new() },
+            step: 1.0,
+            decimals: 0,
+        };
+    }
+    let step = nice_step(span / target.max(1) as f64);
+    let decimals = decimals_for(step);
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    let values = (first..=last).map(|k| multiple(k, step, decimals)).collect();
+    Ticks {
+        values,
+        step,
+        decimals,
+    }
+}
+
+/// A range for data spanning [lo, hi]: widened to the enclosing ticks, so the axis
+/// ends on round numbers. A flat or empty data range gets a unit span.
+pub fn fit_range(lo: f64, hi: f64, target: usize) -> [f64; 2] {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return [0.0, 1.0];
+    }
+    let (lo, hi) = if hi - lo > 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
+        (lo, hi)
+    } else {
+        let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+        (lo - pad, hi + pad)
+    };
+    let step = nice_step((hi - lo) / target.max(1) as f64);
+    let decimals = decimals_for(step);
+    let first = (lo / step + 1e-9).floor() as i64;
+    let last = (hi / step - 1e-9).ceil() as i64;
+    [multiple(first, step, decimals), multiple(last, step, decimals)]
+}
+
+/// A tick label: the value with the ticks' decimals, no "-0".
+pub fn format_tick(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        text.trim_start_matches('-').to_string()
+    } else {
+        text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_steps() {
+        assert_eq!(nice_step(0.7), 1.0);
+        assert_eq!(nice_step(1.3), 2.0);
+        assert_eq!(nice_step(2.2), 2.5);
+        assert_eq!(nice_step(37.0), 50.0);
+        assert_eq!(nice_step(0.031), 0.05);
+        assert_eq!(nice_step(0.0), 1.0);
+    }
+
+    #[test]
+    fn ticks_over_degrees_and_small_coefficients() {
+        let t = ticks(0.0, 180.0, 6);
+        assert_eq!(t.values, vec![0.0, 50.0, 100.0, 150.0]);
+        let t = ticks(-0.2, 0.6, 8);
+        assert_eq!(t.step, 0.1);
+        assert_eq!(t.values.len(), 9);
+        assert_eq!(t.values[2], 0.0);
+        assert_eq!(t.decimals, 1);
+        assert_eq!(ticks(0.0, 1.0, 4).decimals, 2);
+        let t = ticks(1200.0, -300.0, 5);
+        assert_eq!((t.step, t.values), (500.0, vec![0.0, 500.0, 1000.0]));
+    }
+
+    #[test]
+    fn fitted_ranges_end_on_ticks() {
+        assert_eq!(fit_range(0.03, 0.57, 6), [0.0, 0.6]);
+        assert_eq!(fit_range(-1835.0, 0.0, 5), [-2000.0, 0.0]);
+        assert_eq!(fit_range(5.0, 5.0, 5), [4.4, 5.6]);
+        assert_eq!(fit_range(f64::NAN, 1.0, 5), [0.0, 1.0]);
+    }
+
+    #[test]
+    fn labels() {
+        assert_eq!(format_tick(-0.0, 1), "0.0");
+        assert_eq!(format_tick(0.25, 2), "0.25");
+        assert_eq!(format_tick(-150.0, 0), "-150");
+    }
+}
