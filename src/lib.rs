@@ -7,6 +7,7 @@ pub mod atomic_write;
 pub mod characteristics;
 pub mod cli;
 pub mod condition;
+pub mod force_curves;
 pub mod history_csv;
 pub mod machinery;
 pub mod maneuver;

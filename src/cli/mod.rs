@@ -1,6 +1,8 @@
 //! The command line: `quadrant validate`, `spp` and `run`. Every error is one line on
 //! stderr and a non-zero exit status.
 
+#[cfg(feature = "plot")]
+mod plot;
 mod run;
 mod spp;
 mod validate;
@@ -38,17 +40,17 @@ enum Command {
     Spp(spp::SppArgs),
     /// Simulate one maneuver and print its characteristics.
     Run(run::RunArgs),
+    /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
+    #[cfg(feature = "plot")]
+    Plot(plot::PlotArgs),
 }
 
-/// Ship, condition and speed, shared by the commands that simulate.
+/// Ship and speed, shared by the commands that simulate.
 #[derive(Debug, clap::Args)]
 struct ShipArgs {
     /// Ship file (TOML); the bundled tanker if omitted.
     #[arg(long, value_name = "FILE")]
     ship: Option<PathBuf>,
-    /// Simulation condition: cprm, cprs or csrs.
-    #[arg(long, value_parser = parse_condition)]
-    condition: Condition,
     /// Approach speed in knots; the ship file's if omitted.
     #[arg(long = "speed-kn", value_name = "U", value_parser = parse_speed, allow_hyphen_values = true)]
     speed_kn: Option<f64>,
@@ -66,6 +68,20 @@ impl ShipArgs {
 
 fn parse_condition(text: &str) -> Result<Condition, String> {
     text.parse()
+}
+
+/// A maneuver and the specification it was written as (for legends).
+#[derive(Debug, Clone)]
+struct ManeuverArg {
+    spec: String,
+    maneuver: crate::maneuver::Maneuver,
+}
+
+fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
+    Ok(ManeuverArg {
+        spec: text.trim().to_string(),
+        maneuver: crate::maneuver::Maneuver::parse(text)?,
+    })
 }
 
 fn parse_speed(text: &str) -> Result<f64, String> {
@@ -124,6 +140,8 @@ pub fn main() -> ExitCode {
         Command::Validate(args) => validate::run(args),
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
+        #[cfg(feature = "plot")]
+        Command::Plot(args) => plot::run(args),
     };
     match result {
         Ok(text) => {

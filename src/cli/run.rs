@@ -8,17 +8,20 @@ use super::{ShipArgs, to_json};
 use crate::atomic_write::write_atomically;
 use crate::characteristics::Characteristics;
 use crate::history_csv;
-use crate::maneuver::{Maneuver, RunSetup, simulate};
+use crate::maneuver::{RunSetup, simulate};
 use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
 
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
     #[command(flatten)]
     ship: ShipArgs,
+    /// Simulation condition: cprm, cprs or csrs.
+    #[arg(long, value_parser = super::parse_condition)]
+    condition: crate::condition::Condition,
     /// zigzag:DELTA/PSI, turning:DELTA, crashback:DELTA or orders:FILE (degrees;
     /// negative rudder is starboard).
-    #[arg(long, value_name = "SPEC", value_parser = Maneuver::parse)]
-    maneuver: Maneuver,
+    #[arg(long, value_name = "SPEC", value_parser = super::parse_maneuver)]
+    maneuver: super::ManeuverArg,
     /// Fixed duration in seconds; by default the run ends when its characteristics are complete.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<f64>,
@@ -28,28 +31,49 @@ pub struct RunArgs {
     /// Print the characteristics as one flat JSON object.
     #[arg(long)]
     json: bool,
+    /// Plot the run's trajectory and time histories side by side as PNG.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// ... and as SVG.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Canvas size of the plot in pixels.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "WxH", default_value = "1800x900", value_parser = crate::plot::export::parse_size)]
+    size: (u32, u32),
 }
 
 pub fn run(args: RunArgs) -> Result<String, String> {
     let ship = args.ship.load()?;
-    let max_helm = args.maneuver.max_helm_rad();
-    if max_helm > ship.steering_gear.max_angle_rad + 1e-12 {
-        return Err(format!(
-            "the maneuver orders {:.1} deg of rudder, but {}'s steering gear stops at {:.1} deg",
-            rad_to_deg(max_helm),
-            ship.name,
-            rad_to_deg(ship.steering_gear.max_angle_rad)
-        ));
-    }
-    let mut setup = RunSetup::new(&ship, args.ship.condition, args.maneuver);
+    let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
     setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
     setup.duration_s = args.duration;
-    let run = simulate(&ship, &setup).map_err(|e| e.to_string())?;
+    let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
     if let Some(path) = &args.csv {
         let bytes =
             history_csv::to_csv(&run.history).map_err(|e| format!("cannot format the CSV: {e}"))?;
         write_atomically(path, &bytes)
             .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    #[cfg(feature = "plot")]
+    if args.png.is_some() || args.svg.is_some() {
+        use crate::plot::figures::{FigureName, LabelledRun, build};
+        let labelled = [LabelledRun {
+            label: super::plot::run_label(&args.maneuver.spec, &run),
+            run: &run,
+        }];
+        let figures = [
+            build(FigureName::Trajectory, &ship, &labelled),
+            build(FigureName::Timeseries, &ship, &labelled),
+        ];
+        crate::plot::export::write_figures(
+            &figures,
+            args.size,
+            args.png.as_deref(),
+            args.svg.as_deref(),
+        )?;
     }
     let mut columns = Characteristics::of(&run).columns();
     if columns.is_empty()

@@ -12,6 +12,9 @@ use crate::units::{m_s_to_knots, rps_to_rpm};
 pub struct SppArgs {
     #[command(flatten)]
     ship: ShipArgs,
+    /// Simulation condition: cprm, cprs or csrs.
+    #[arg(long, value_parser = super::parse_condition)]
+    condition: crate::condition::Condition,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -31,10 +34,9 @@ struct SppReport {
 pub fn run(args: SppArgs) -> Result<String, String> {
     let ship = args.ship.load()?;
     let speed = args.ship.approach_speed_m_s(&ship);
-    let point =
-        self_propulsion_point(&ship, args.ship.condition, speed).map_err(|e| e.to_string())?;
+    let point = self_propulsion_point(&ship, args.condition, speed).map_err(|e| e.to_string())?;
     let report = SppReport {
-        condition: args.ship.condition.to_string(),
+        condition: args.condition.to_string(),
         speed_kn: m_s_to_knots(speed),
         n_rpm: rps_to_rpm(point.shaft_rate_rps),
         steam_fraction: point.steam_fraction,

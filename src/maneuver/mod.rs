@@ -96,6 +96,15 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
             "the duration must be a positive number of seconds, not {duration}"
         )));
     }
+    let max_helm = setup.maneuver.max_helm_rad();
+    if max_helm > ship.steering_gear.max_angle_rad + 1e-12 {
+        return Err(ManeuverError::Invalid(format!(
+            "the maneuver orders {:.1} deg of rudder, but {}'s steering gear stops at {:.1} deg",
+            max_helm.to_degrees(),
+            ship.name,
+            ship.steering_gear.max_angle_rad.to_degrees()
+        )));
+    }
     let (mut simulator, approach) = start(ship, setup)?;
     match &setup.maneuver {
         Maneuver::Zigzag(z) => zigzag::run(&mut simulator, z, setup.duration_s)?,

@@ -66,7 +66,11 @@ pub fn clip_polyline(points: &[[f64; 2]], rect: &Rect) -> Vec<Vec<[f64; 2]>> {
     let finite = |p: &[f64; 2]| p[0].is_finite() && p[1].is_finite();
     for pair in points.windows(2) {
         let (a, b) = (pair[0], pair[1]);
-        let visible = if finite(&a) && finite(&b) { clip_segment(a, b, rect) } else { None };
+        let visible = if finite(&a) && finite(&b) {
+            clip_segment(a, b, rect)
+        } else {
+            None
+        };
         match visible {
             Some((start, end)) => {
                 if current.last() != Some(&start) {
@@ -101,20 +105,43 @@ pub fn clip_polygon(points: &[[f64; 2]], rect: &Rect) -> Vec<[f64; 2]> {
     type Inside = fn(&[f64; 2], &Rect) -> bool;
     type Cross = fn([f64; 2], [f64; 2], &Rect) -> [f64; 2];
     let edges: [(Inside, Cross); 4] = [
-        (|p, r| p[0] >= r.left, |a, b, r| {
-            [r.left, a[1] + (b[1] - a[1]) * (r.left - a[0]) / (b[0] - a[0])]
-        }),
-        (|p, r| p[0] <= r.right, |a, b, r| {
-            [r.right, a[1] + (b[1] - a[1]) * (r.right - a[0]) / (b[0] - a[0])]
-        }),
-        (|p, r| p[1] >= r.top, |a, b, r| {
-            [a[0] + (b[0] - a[0]) * (r.top - a[1]) / (b[1] - a[1]), r.top]
-        }),
-        (|p, r| p[1] <= r.bottom, |a, b, r| {
-            [a[0] + (b[0] - a[0]) * (r.bottom - a[1]) / (b[1] - a[1]), r.bottom]
-        }),
+        (
+            |p, r| p[0] >= r.left,
+            |a, b, r| {
+                [
+                    r.left,
+                    a[1] + (b[1] - a[1]) * (r.left - a[0]) / (b[0] - a[0]),
+                ]
+            },
+        ),
+        (
+            |p, r| p[0] <= r.right,
+            |a, b, r| {
+                [
+                    r.right,
+                    a[1] + (b[1] - a[1]) * (r.right - a[0]) / (b[0] - a[0]),
+                ]
+            },
+        ),
+        (
+            |p, r| p[1] >= r.top,
+            |a, b, r| [a[0] + (b[0] - a[0]) * (r.top - a[1]) / (b[1] - a[1]), r.top],
+        ),
+        (
+            |p, r| p[1] <= r.bottom,
+            |a, b, r| {
+                [
+                    a[0] + (b[0] - a[0]) * (r.bottom - a[1]) / (b[1] - a[1]),
+                    r.bottom,
+                ]
+            },
+        ),
     ];
-    let mut output: Vec<[f64; 2]> = points.iter().copied().filter(|p| p[0].is_finite() && p[1].is_finite()).collect();
+    let mut output: Vec<[f64; 2]> = points
+        .iter()
+        .copied()
+        .filter(|p| p[0].is_finite() && p[1].is_finite())
+        .collect();
     for (inside, cross) in edges {
         let input = std::mem::take(&mut output);
         let Some(&last) = input.last() else {
@@ -151,8 +178,20 @@ mod tests {
     #[test]
     fn polyline_leaving_and_reentering() {
         let pieces = clip_polyline(&[[5.0, 5.0], [15.0, 5.0], [15.0, 8.0], [5.0, 8.0]], &R);
-        assert_eq!(pieces, vec![vec![[5.0, 5.0], [10.0, 5.0]], vec![[10.0, 8.0], [5.0, 8.0]]]);
-        let broken = clip_polyline(&[[1.0, 1.0], [2.0, 2.0], [f64::NAN, 0.0], [3.0, 3.0], [4.0, 4.0]], &R);
+        assert_eq!(
+            pieces,
+            vec![vec![[5.0, 5.0], [10.0, 5.0]], vec![[10.0, 8.0], [5.0, 8.0]]]
+        );
+        let broken = clip_polyline(
+            &[
+                [1.0, 1.0],
+                [2.0, 2.0],
+                [f64::NAN, 0.0],
+                [3.0, 3.0],
+                [4.0, 4.0],
+            ],
+            &R,
+        );
         assert_eq!(broken.len(), 2);
         assert!(clip_polyline(&[[20.0, 20.0], [30.0, 30.0]], &R).is_empty());
     }
@@ -161,7 +200,11 @@ mod tests {
     fn polygon_clipped_to_the_rectangle() {
         let clipped = clip_polygon(&[[-5.0, 5.0], [5.0, -5.0], [15.0, 5.0], [5.0, 15.0]], &R);
         assert_eq!(clipped.len(), 8);
-        assert!(clipped.iter().all(|p| (0.0..=10.0).contains(&p[0]) && (0.0..=10.0).contains(&p[1])));
+        assert!(
+            clipped
+                .iter()
+                .all(|p| (0.0..=10.0).contains(&p[0]) && (0.0..=10.0).contains(&p[1]))
+        );
         assert!(clip_polygon(&[[20.0, 20.0], [30.0, 20.0], [30.0, 30.0]], &R).is_empty());
     }
 }

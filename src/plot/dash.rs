@@ -11,7 +11,8 @@ pub fn dash_lengths_px(pattern: &[f64], width_px: f64) -> Vec<f64> {
 /// at the first point. An empty or non-positive pattern returns the line whole.
 pub fn split_dashes(points: &[[f64; 2]], lengths: &[f64]) -> Vec<Vec<[f64; 2]>> {
     let total: f64 = lengths.iter().sum();
-    if lengths.is_empty() || !(total > 0.0) || lengths.iter().any(|l| !(*l >= 0.0)) {
+    let valid = total > 0.0 && lengths.iter().all(|l| *l >= 0.0);
+    if lengths.is_empty() || !valid {
         return vec![points.to_vec()];
     }
     let mut pieces = Vec::new();

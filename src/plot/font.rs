@@ -48,7 +48,10 @@ struct Placement {
 
 impl Placement {
     fn map(&self, x: f32, y: f32) -> [f64; 2] {
-        let local = [self.pen_x + f64::from(x) * self.scale, -f64::from(y) * self.scale];
+        let local = [
+            self.pen_x + f64::from(x) * self.scale,
+            -f64::from(y) * self.scale,
+        ];
         [
             self.origin[0] + local[0] * self.cos - local[1] * self.sin,
             self.origin[1] + local[0] * self.sin + local[1] * self.cos,
@@ -96,7 +99,9 @@ impl Font {
     /// The width of `text` set at `size_px`.
     pub fn text_width(&self, text: &str, size_px: f64) -> f64 {
         let scale = size_px / self.units_per_em;
-        text.chars().map(|c| self.advance_units(self.glyph(c)) * scale).sum()
+        text.chars()
+            .map(|c| self.advance_units(self.glyph(c)) * scale)
+            .sum()
     }
 
     /// Emits the outlines of `text` with its baseline anchored at `position`, rotated
@@ -166,7 +171,10 @@ mod tests {
         let max_y = points.iter().map(|p| p[1]).fold(f64::MIN, f64::max);
         assert!(max_x <= 500.0 && max_x > 480.0, "{max_x}");
         // A capital stands above the baseline (y down), about 0.7 em tall.
-        assert!((max_y - 300.0).abs() < 1.0 && (230.0..250.0).contains(&min_y), "{min_y} {max_y}");
+        assert!(
+            (max_y - 300.0).abs() < 1.0 && (230.0..250.0).contains(&min_y),
+            "{min_y} {max_y}"
+        );
         let mut rotated = Vec::new();
         font.outline("E", 100.0, [0.0, 0.0], Anchor::Start, -90.0, &mut |op| {
             if let PathOp::MoveTo(p) | PathOp::LineTo(p) = op {

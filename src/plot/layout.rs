@@ -7,6 +7,7 @@ use super::color::Color;
 use super::figure::{Dash, Figure, LegendPosition, LineStyle, Panel};
 use super::font::font;
 use super::scene::{Anchor, Item, Scene};
+use super::simplify::{TOLERANCE_PX as SIMPLIFY_TOLERANCE_PX, simplify_runs};
 use super::ticks::{Ticks, fit_range, format_tick, ticks};
 
 /// The size at which text and line sizes are as specified.
@@ -61,7 +62,9 @@ struct Metrics {
 
 impl Metrics {
     fn new(width: f64, height: f64) -> Self {
-        let scale = (width / REFERENCE_SIZE_PX[0]).min(height / REFERENCE_SIZE_PX[1]).max(0.05);
+        let scale = (width / REFERENCE_SIZE_PX[0])
+            .min(height / REFERENCE_SIZE_PX[1])
+            .max(0.05);
         Self {
             scale,
             title_px: 20.0 * scale,
@@ -73,10 +76,19 @@ impl Metrics {
 }
 
 fn text_width(text: &str, size_px: f64) -> f64 {
-    font().map_or(0.55 * size_px * text.chars().count() as f64, |f| f.text_width(text, size_px))
+    font().map_or(0.55 * size_px * text.chars().count() as f64, |f| {
+        f.text_width(text, size_px)
+    })
 }
 
-fn text(items: &mut Vec<Item>, text: &str, position: [f64; 2], size_px: f64, anchor: Anchor, rotation_deg: f64) {
+fn text(
+    items: &mut Vec<Item>,
+    text: &str,
+    position: [f64; 2],
+    size_px: f64,
+    anchor: Anchor,
+    rotation_deg: f64,
+) {
     if text.is_empty() {
         return;
     }
@@ -90,7 +102,14 @@ fn text(items: &mut Vec<Item>, text: &str, position: [f64; 2], size_px: f64, anc
     });
 }
 
-fn stroke(items: &mut Vec<Item>, points: Vec<[f64; 2]>, closed: bool, color: Color, width_px: f64, dash: Dash) {
+fn stroke(
+    items: &mut Vec<Item>,
+    points: Vec<[f64; 2]>,
+    closed: bool,
+    color: Color,
+    width_px: f64,
+    dash: Dash,
+) {
     items.push(Item::Stroke {
         points,
         closed,
@@ -110,9 +129,21 @@ fn data_bounds(panel: &Panel) -> ([f64; 2], [f64; 2]) {
             y = [y[0].min(p[1]), y[1].max(p[1])];
         }
     };
-    panel.series.iter().flat_map(|s| &s.points).for_each(&mut add);
-    panel.shapes.iter().flat_map(|s| &s.points).for_each(&mut add);
-    panel.arrows.iter().flat_map(|a| [&a.from, &a.to]).for_each(&mut add);
+    panel
+        .series
+        .iter()
+        .flat_map(|s| &s.points)
+        .for_each(&mut add);
+    panel
+        .shapes
+        .iter()
+        .flat_map(|s| &s.points)
+        .for_each(&mut add);
+    panel
+        .arrows
+        .iter()
+        .flat_map(|a| [&a.from, &a.to])
+        .for_each(&mut add);
     for (level, _) in &panel.reference_lines {
         if level.is_finite() {
             y = [y[0].min(*level), y[1].max(*level)];
@@ -145,8 +176,19 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
     let m = Metrics::new(width, height);
     let s = m.scale;
     let mut items = Vec::new();
-    let title_height = if figure.title.is_empty() { 0.0 } else { 2.0 * m.title_px };
-    text(&mut items, &figure.title, [0.5 * width, 1.4 * m.title_px], m.title_px, Anchor::Middle, 0.0);
+    let title_height = if figure.title.is_empty() {
+        0.0
+    } else {
+        2.0 * m.title_px
+    };
+    text(
+        &mut items,
+        &figure.title,
+        [0.5 * width, 1.4 * m.title_px],
+        m.title_px,
+        Anchor::Middle,
+        0.0,
+    );
 
     let columns = figure.columns.max(1);
     let rows = figure.rows().max(1);
@@ -156,13 +198,18 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
     // and tick labels only under the bottom panel (the stacked time histories).
     let shared_x = columns == 1
         && figure.panels.len() > 1
-        && figure.panels.windows(2).all(|w| w[0].x.label == w[1].x.label);
+        && figure
+            .panels
+            .windows(2)
+            .all(|w| w[0].x.label == w[1].x.label);
     let shared_range = shared_x.then(|| {
         let bounds = figure
             .panels
             .iter()
             .map(|p| data_bounds(p).0)
-            .fold([f64::INFINITY, f64::NEG_INFINITY], |a, b| [a[0].min(b[0]), a[1].max(b[1])]);
+            .fold([f64::INFINITY, f64::NEG_INFINITY], |a, b| {
+                [a[0].min(b[0]), a[1].max(b[1])]
+            });
         range_or_fit(figure.panels[0].x.range, bounds, 10)
     });
 
@@ -171,8 +218,16 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
         let (row, column) = (index / columns, index % columns);
         let last_row = row + 1 == rows || (shared_x && index + 1 == figure.panels.len());
         let show_x_labels = !shared_x || last_row;
-        let top_margin = if panel.title.is_empty() { 10.0 * s } else { 2.0 * m.panel_title_px };
-        let bottom_margin = if show_x_labels { 2.0 * m.tick_px + 2.2 * m.label_px } else { 8.0 * s };
+        let top_margin = if panel.title.is_empty() {
+            10.0 * s
+        } else {
+            2.0 * m.panel_title_px
+        };
+        let bottom_margin = if show_x_labels {
+            2.0 * m.tick_px + 2.2 * m.label_px
+        } else {
+            8.0 * s
+        };
         let cell_left = column as f64 * cell_width;
         let cell_top = title_height + row as f64 * cell_height;
         let rect = Rect {
@@ -187,14 +242,63 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
         let (x_bounds, y_bounds) = data_bounds(panel);
         let x_target = ((rect.width() / (110.0 * s)) as usize).clamp(2, 12);
         let y_target = ((rect.height() / (55.0 * s)) as usize).clamp(2, 10);
-        let mut x_range = shared_range.unwrap_or_else(|| range_or_fit(panel.x.range, x_bounds, x_target));
+        let mut x_range =
+            shared_range.unwrap_or_else(|| range_or_fit(panel.x.range, x_bounds, x_target));
         let mut y_range = range_or_fit(panel.y.range, y_bounds, y_target);
         if panel.equal_scale {
             equalize(&mut x_range, &mut y_range, &rect);
         }
-        let placed = PanelLayout { rect, x_range, y_range };
-        draw_panel(&mut items, panel, &placed, &m, show_x_labels, (x_target, y_target));
+        let placed = PanelLayout {
+            rect,
+            x_range,
+            y_range,
+        };
+        draw_panel(
+            &mut items,
+            panel,
+            &placed,
+            &m,
+            show_x_labels,
+            (x_target, y_target),
+        );
         panels.push(placed);
+    }
+    Layout {
+        scene: Scene {
+            width_px: width_px.max(1),
+            height_px: height_px.max(1),
+            background: Color::WHITE,
+            items,
+        },
+        panels,
+    }
+}
+
+/// Several figures side by side on one canvas, each in an equal share of the width
+/// (a run's trajectory beside its time histories).
+pub fn layout_row(figures: &[Figure], width_px: u32, height_px: u32) -> Layout {
+    let count = figures.len().max(1) as u32;
+    let share = (width_px / count).max(1);
+    let mut items = Vec::new();
+    let mut panels = Vec::new();
+    for (i, figure) in figures.iter().enumerate() {
+        let offset = f64::from(share) * i as f64;
+        let part = layout(figure, share, height_px);
+        let shift = |p: &mut [f64; 2]| p[0] += offset;
+        for mut item in part.scene.items {
+            match &mut item {
+                Item::Stroke { points, .. } | Item::Fill { points, .. } => {
+                    points.iter_mut().for_each(shift)
+                }
+                Item::Text { position, .. } => shift(position),
+            }
+            items.push(item);
+        }
+        panels.extend(part.panels.into_iter().map(|mut p| {
+            p.rect.left += offset;
+            p.rect.right += offset;
+            p
+        }));
     }
     Layout {
         scene: Scene {
@@ -238,7 +342,14 @@ fn draw_panel(
         let a = placed.to_px([placed.x_range[0], *level]);
         let b = placed.to_px([placed.x_range[1], *level]);
         for piece in clip_polyline(&[a, b], &r) {
-            stroke(items, piece, false, style.color, style.width * s, style.dash);
+            stroke(
+                items,
+                piece,
+                false,
+                style.color,
+                style.width * s,
+                style.dash,
+            );
         }
     }
     for shape in &panel.shapes {
@@ -254,21 +365,44 @@ fn draw_panel(
             let mut closed = px.clone();
             closed.extend(px.first().copied());
             for piece in clip_polyline(&closed, &r) {
-                stroke(items, piece, false, outline.color, outline.width * s, outline.dash);
+                stroke(
+                    items,
+                    piece,
+                    false,
+                    outline.color,
+                    outline.width * s,
+                    outline.dash,
+                );
             }
         }
     }
     for series in &panel.series {
         let px: Vec<[f64; 2]> = series.points.iter().map(|p| placed.to_px(*p)).collect();
-        for piece in clip_polyline(&px, &r) {
-            let style = series.style;
-            stroke(items, piece, false, style.color, style.width * s, style.dash);
+        for run in simplify_runs(&px, SIMPLIFY_TOLERANCE_PX) {
+            for piece in clip_polyline(&run, &r) {
+                let style = series.style;
+                stroke(
+                    items,
+                    piece,
+                    false,
+                    style.color,
+                    style.width * s,
+                    style.dash,
+                );
+            }
         }
     }
     for arrow in &panel.arrows {
         draw_arrow(items, placed, arrow.from, arrow.to, &arrow.style, s);
         let tail = placed.to_px(arrow.from);
-        text(items, &arrow.label, [tail[0] + 4.0 * s, tail[1] - 4.0 * s], m.tick_px, Anchor::Start, 0.0);
+        text(
+            items,
+            &arrow.label,
+            [tail[0] + 4.0 * s, tail[1] - 4.0 * s],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
     }
 
     // Frame, tick marks and labels.
@@ -276,34 +410,93 @@ fn draw_panel(
     let tick_length = 5.0 * s;
     for &v in &x_ticks.values {
         let x = placed.to_px([v, 0.0])[0];
-        stroke(items, vec![[x, r.bottom], [x, r.bottom - tick_length]], false, Color::AXIS, 1.2 * s, Dash::Solid);
+        stroke(
+            items,
+            vec![[x, r.bottom], [x, r.bottom - tick_length]],
+            false,
+            Color::AXIS,
+            1.2 * s,
+            Dash::Solid,
+        );
         if show_x_labels {
             let label = format_tick(v, x_ticks.decimals);
-            text(items, &label, [x, r.bottom + 1.3 * m.tick_px], m.tick_px, Anchor::Middle, 0.0);
+            text(
+                items,
+                &label,
+                [x, r.bottom + 1.3 * m.tick_px],
+                m.tick_px,
+                Anchor::Middle,
+                0.0,
+            );
         }
     }
     let mut widest = 0.0f64;
     for &v in &y_ticks.values {
         let y = placed.to_px([0.0, v])[1];
-        stroke(items, vec![[r.left, y], [r.left + tick_length, y]], false, Color::AXIS, 1.2 * s, Dash::Solid);
+        stroke(
+            items,
+            vec![[r.left, y], [r.left + tick_length, y]],
+            false,
+            Color::AXIS,
+            1.2 * s,
+            Dash::Solid,
+        );
         let label = format_tick(v, y_ticks.decimals);
         widest = widest.max(text_width(&label, m.tick_px));
-        text(items, &label, [r.left - 0.5 * m.tick_px, y + 0.35 * m.tick_px], m.tick_px, Anchor::End, 0.0);
+        text(
+            items,
+            &label,
+            [r.left - 0.5 * m.tick_px, y + 0.35 * m.tick_px],
+            m.tick_px,
+            Anchor::End,
+            0.0,
+        );
     }
     if show_x_labels {
-        let position = [0.5 * (r.left + r.right), r.bottom + 1.4 * m.tick_px + 1.5 * m.label_px];
-        text(items, &panel.x.label, position, m.label_px, Anchor::Middle, 0.0);
+        let position = [
+            0.5 * (r.left + r.right),
+            r.bottom + 1.4 * m.tick_px + 1.5 * m.label_px,
+        ];
+        text(
+            items,
+            &panel.x.label,
+            position,
+            m.label_px,
+            Anchor::Middle,
+            0.0,
+        );
     }
     let y_label_x = r.left - 0.5 * m.tick_px - widest - 0.6 * m.label_px;
-    text(items, &panel.y.label, [y_label_x, 0.5 * (r.top + r.bottom)], m.label_px, Anchor::Middle, -90.0);
-    text(items, &panel.title, [0.5 * (r.left + r.right), r.top - 0.6 * m.panel_title_px], m.panel_title_px, Anchor::Middle, 0.0);
+    text(
+        items,
+        &panel.y.label,
+        [y_label_x, 0.5 * (r.top + r.bottom)],
+        m.label_px,
+        Anchor::Middle,
+        -90.0,
+    );
+    text(
+        items,
+        &panel.title,
+        [0.5 * (r.left + r.right), r.top - 0.6 * m.panel_title_px],
+        m.panel_title_px,
+        Anchor::Middle,
+        0.0,
+    );
     draw_legend(items, panel, &r, m);
 }
 
-fn draw_arrow(items: &mut Vec<Item>, placed: &PanelLayout, from: [f64; 2], to: [f64; 2], style: &LineStyle, s: f64) {
+fn draw_arrow(
+    items: &mut Vec<Item>,
+    placed: &PanelLayout,
+    from: [f64; 2],
+    to: [f64; 2],
+    style: &LineStyle,
+    s: f64,
+) {
     let (a, b) = (placed.to_px(from), placed.to_px(to));
     let length = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
-    if !(length > 0.0) {
+    if length.is_nan() || length <= 0.0 {
         return;
     }
     let direction = [(b[0] - a[0]) / length, (b[1] - a[1]) / length];
@@ -311,9 +504,20 @@ fn draw_arrow(items: &mut Vec<Item>, placed: &PanelLayout, from: [f64; 2], to: [
     let base = [b[0] - direction[0] * head, b[1] - direction[1] * head];
     let normal = [-direction[1] * 0.4 * head, direction[0] * 0.4 * head];
     for piece in clip_polyline(&[a, base], &placed.rect) {
-        stroke(items, piece, false, style.color, style.width * s, style.dash);
+        stroke(
+            items,
+            piece,
+            false,
+            style.color,
+            style.width * s,
+            style.dash,
+        );
     }
-    let head = vec![b, [base[0] + normal[0], base[1] + normal[1]], [base[0] - normal[0], base[1] - normal[1]]];
+    let head = vec![
+        b,
+        [base[0] + normal[0], base[1] + normal[1]],
+        [base[0] - normal[0], base[1] - normal[1]],
+    ];
     let clipped = clip_polygon(&head, &placed.rect);
     if clipped.len() >= 3 {
         items.push(Item::Fill {
@@ -324,7 +528,11 @@ fn draw_arrow(items: &mut Vec<Item>, placed: &PanelLayout, from: [f64; 2], to: [
 }
 
 fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
-    let entries: Vec<_> = panel.series.iter().filter(|s| !s.label.is_empty()).collect();
+    let entries: Vec<_> = panel
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty())
+        .collect();
     if entries.is_empty() || panel.legend == LegendPosition::None {
         return;
     }
@@ -332,7 +540,10 @@ fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
     let row = 1.5 * m.tick_px;
     let sample = 32.0 * s;
     let pad = 8.0 * s;
-    let widest = entries.iter().map(|e| text_width(&e.label, m.tick_px)).fold(0.0, f64::max);
+    let widest = entries
+        .iter()
+        .map(|e| text_width(&e.label, m.tick_px))
+        .fold(0.0, f64::max);
     let width = pad + sample + pad + widest + pad;
     let height = pad + row * entries.len() as f64 + 0.3 * pad;
     let inset = 10.0 * s;
@@ -354,7 +565,14 @@ fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
         points: frame.corners(),
         color: Color::WHITE.with_alpha(235),
     });
-    stroke(items, frame.corners(), true, Color::rgb(170, 170, 170), 1.0 * s, Dash::Solid);
+    stroke(
+        items,
+        frame.corners(),
+        true,
+        Color::rgb(170, 170, 170),
+        1.0 * s,
+        Dash::Solid,
+    );
     for (i, entry) in entries.iter().enumerate() {
         let baseline = top + pad + row * i as f64 + 0.75 * m.tick_px;
         let middle = baseline - 0.35 * m.tick_px;
@@ -367,7 +585,14 @@ fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
             style.width * s,
             style.dash,
         );
-        text(items, &entry.label, [left + 2.0 * pad + sample, baseline], m.tick_px, Anchor::Start, 0.0);
+        text(
+            items,
+            &entry.label,
+            [left + 2.0 * pad + sample, baseline],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
     }
 }
 
@@ -380,7 +605,9 @@ mod tests {
         let mut panel = Panel::new("sine", Axis::new("t (s)"), Axis::new("y (m)"));
         panel.series.push(Series {
             label: "sin".into(),
-            points: (0..=100).map(|i| [i as f64, (i as f64 / 10.0).sin()]).collect(),
+            points: (0..=100)
+                .map(|i| [i as f64, (i as f64 / 10.0).sin()])
+                .collect(),
             style: LineStyle::solid(Color::series(0)),
         });
         Figure::new("test", 1, vec![panel])
@@ -406,7 +633,10 @@ mod tests {
             })
             .collect();
         for expected in ["test", "sine", "t (s)", "y (m)", "sin", "-0.4", "100"] {
-            assert!(texts.contains(&expected), "{expected} missing from {texts:?}");
+            assert!(
+                texts.contains(&expected),
+                "{expected} missing from {texts:?}"
+            );
         }
     }
 
@@ -430,6 +660,9 @@ mod tests {
                 _ => None,
             })
         };
-        assert_eq!(size(&large).zip(size(&small)).map(|(a, b)| a / b), Some(2.5));
+        assert_eq!(
+            size(&large).zip(size(&small)).map(|(a, b)| a / b),
+            Some(2.5)
+        );
     }
 }

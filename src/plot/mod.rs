@@ -6,12 +6,17 @@
 pub mod clip;
 pub mod color;
 pub mod dash;
+pub mod export;
 pub mod figure;
 pub mod figures;
 pub mod font;
+pub mod gpu;
 pub mod layout;
 pub mod mesh;
+pub mod offscreen;
+pub mod png_export;
 pub mod scene;
+pub mod simplify;
 pub mod svg;
 pub mod tessellate;
 pub mod ticks;

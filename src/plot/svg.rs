@@ -29,7 +29,11 @@ fn escape(text: &str) -> String {
 fn number(value: f64) -> String {
     let text = format!("{value:.2}");
     let text = text.trim_end_matches('0').trim_end_matches('.');
-    if text == "-0" { "0".into() } else { text.to_string() }
+    if text == "-0" {
+        "0".into()
+    } else {
+        text.to_string()
+    }
 }
 
 fn points(points: &[[f64; 2]]) -> String {
@@ -50,7 +54,11 @@ pub fn to_svg(scene: &Scene) -> String {
         out,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
     );
-    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="{}"/>"#, scene.background.hex());
+    let _ = writeln!(
+        out,
+        r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
+        scene.background.hex()
+    );
     for item in &scene.items {
         match item {
             Item::Stroke {
@@ -68,7 +76,11 @@ pub fn to_svg(scene: &Scene) -> String {
                     let list: Vec<String> = lengths.iter().map(|l| number(*l)).collect();
                     format!(r#" stroke-dasharray="{}""#, list.join(","))
                 };
-                let cap = if *dash == Dash::Dotted { "round" } else { "butt" };
+                let cap = if *dash == Dash::Dotted {
+                    "round"
+                } else {
+                    "butt"
+                };
                 let _ = writeln!(
                     out,
                     r#"<{element} points="{}" fill="none" stroke="{}" stroke-opacity="{}" stroke-width="{}" stroke-linejoin="round" stroke-linecap="{cap}"{dasharray}/>"#,
@@ -161,10 +173,16 @@ mod tests {
         let text = root.descendants().find(|n| n.has_tag_name("text")).unwrap();
         assert_eq!(text.text(), Some("N' <total> & β"));
         assert_eq!(text.attribute("transform"), Some("rotate(-90 50 60)"));
-        let line = root.descendants().find(|n| n.has_tag_name("polyline")).unwrap();
+        let line = root
+            .descendants()
+            .find(|n| n.has_tag_name("polyline"))
+            .unwrap();
         assert_eq!(line.attribute("points"), Some("0,0 10.5,20.25"));
         assert_eq!(line.attribute("stroke-dasharray"), Some("16,6,3,6"));
-        let fill = root.descendants().find(|n| n.has_tag_name("polygon")).unwrap();
+        let fill = root
+            .descendants()
+            .find(|n| n.has_tag_name("polygon"))
+            .unwrap();
         assert_eq!(fill.attribute("fill-opacity"), Some("0.5"));
     }
 }

@@ -4,8 +4,8 @@
 use lyon::math::point;
 use lyon::path::Path;
 use lyon::tessellation::{
-    BuffersBuilder, FillOptions, FillRule, FillTessellator, FillVertex, LineCap, LineJoin, StrokeOptions,
-    StrokeTessellator, StrokeVertex, VertexBuffers,
+    BuffersBuilder, FillOptions, FillRule, FillTessellator, FillVertex, LineCap, LineJoin,
+    StrokeOptions, StrokeTessellator, StrokeVertex, VertexBuffers,
 };
 
 use super::color::Color;
@@ -29,34 +29,47 @@ fn polyline_path(points: &[[f64; 2]], closed: bool) -> Option<Path> {
     Some(builder.build())
 }
 
-fn text_path(text: &str, size_px: f64, position: [f64; 2], anchor: super::scene::Anchor, rotation_deg: f64) -> Path {
+fn text_path(
+    text: &str,
+    size_px: f64,
+    position: [f64; 2],
+    anchor: super::scene::Anchor,
+    rotation_deg: f64,
+) -> Path {
     let mut builder = Path::builder();
     let mut open = false;
     let p = |q: [f64; 2]| point(q[0] as f32, q[1] as f32);
     if let Some(font) = font() {
-        font.outline(text, size_px, position, anchor, rotation_deg, &mut |op| match op {
-            PathOp::MoveTo(a) => {
-                if open {
-                    builder.end(true);
+        font.outline(
+            text,
+            size_px,
+            position,
+            anchor,
+            rotation_deg,
+            &mut |op| match op {
+                PathOp::MoveTo(a) => {
+                    if open {
+                        builder.end(true);
+                    }
+                    builder.begin(p(a));
+                    open = true;
                 }
-                builder.begin(p(a));
-                open = true;
-            }
-            PathOp::LineTo(a) if open => {
-                builder.line_to(p(a));
-            }
-            PathOp::QuadTo(c, a) if open => {
-                builder.quadratic_bezier_to(p(c), p(a));
-            }
-            PathOp::CubicTo(c1, c2, a) if open => {
-                builder.cubic_bezier_to(p(c1), p(c2), p(a));
-            }
-            PathOp::Close if open => {
-                builder.end(true);
-                open = false;
-            }
-            _ => {}
-        });
+                PathOp::LineTo(a) if open => {
+                    builder.line_to(p(a));
+                }
+                PathOp::QuadTo(c, a) if open => {
+                    builder.quadratic_bezier_to(p(c), p(a));
+                }
+                PathOp::CubicTo(c1, c2, a) if open => {
+                    builder.cubic_bezier_to(p(c1), p(c2), p(a));
+                }
+                PathOp::Close if open => {
+                    builder.end(true);
+                    open = false;
+                }
+                _ => {}
+            },
+        );
     }
     if open {
         builder.end(true);
@@ -90,7 +103,11 @@ pub fn tessellate(scene: &Scene) -> Mesh {
                     split_dashes(&ring, &lengths)
                 };
                 let whole = lengths.is_empty() && *closed;
-                let cap = if *dash == Dash::Dotted { LineCap::Round } else { LineCap::Butt };
+                let cap = if *dash == Dash::Dotted {
+                    LineCap::Round
+                } else {
+                    LineCap::Butt
+                };
                 let options = StrokeOptions::tolerance(TOLERANCE_PX)
                     .with_line_width(*width_px as f32)
                     .with_line_join(LineJoin::Round)
@@ -135,7 +152,13 @@ pub fn tessellate(scene: &Scene) -> Mesh {
     }
 }
 
-fn fill(filler: &mut FillTessellator, buffers: &mut VertexBuffers<Vertex, u32>, path: &Path, color: Color, rule: FillRule) {
+fn fill(
+    filler: &mut FillTessellator,
+    buffers: &mut VertexBuffers<Vertex, u32>,
+    path: &Path,
+    color: Color,
+    rule: FillRule,
+) {
     let rgba = color.to_f32();
     let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(rule);
     let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
@@ -182,14 +205,22 @@ mod tests {
     #[test]
     fn a_stroke_covers_length_times_width() {
         let mesh = tessellate(&scene(vec![line(Dash::Solid)]));
-        assert!((triangle_area(&mesh) - 200.0).abs() < 1e-3, "{}", triangle_area(&mesh));
+        assert!(
+            (triangle_area(&mesh) - 200.0).abs() < 1e-3,
+            "{}",
+            triangle_area(&mesh)
+        );
     }
 
     #[test]
     fn dashes_cover_their_on_fraction() {
         // Long dash at 2 px: 18 px on, 8 px off, so 0-18, 26-44, 52-70 and 78-96 are on.
         let mesh = tessellate(&scene(vec![line(Dash::LongDash)]));
-        assert!((triangle_area(&mesh) - 144.0).abs() < 1e-3, "{}", triangle_area(&mesh));
+        assert!(
+            (triangle_area(&mesh) - 144.0).abs() < 1e-3,
+            "{}",
+            triangle_area(&mesh)
+        );
     }
 
     #[test]
@@ -212,6 +243,10 @@ mod tests {
         // An "o" is a ring: far less ink than its bounding box, but some.
         let area = triangle_area(&mesh);
         assert!(area > 50.0 && area < 0.6 * 20.0 * 20.0, "{area}");
-        assert!(mesh.vertices.iter().all(|v| v.color == [0.0, 0.0, 0.0, 1.0]));
+        assert!(
+            mesh.vertices
+                .iter()
+                .all(|v| v.color == [0.0, 0.0, 0.0, 1.0])
+        );
     }
 }

@@ -54,7 +54,9 @@ pub fn ticks(from: f64, to: f64, target: usize) -> Ticks {
     let decimals = decimals_for(step);
     let first = (lo / step - 1e-9).ceil() as i64;
     let last = (hi / step + 1e-9).floor() as i64;
-    let values = (first..=last).map(|k| multiple(k, step, decimals)).collect();
+    let values = (first..=last)
+        .map(|k| multiple(k, step, decimals))
+        .collect();
     Ticks {
         values,
         step,
@@ -78,13 +80,20 @@ pub fn fit_range(lo: f64, hi: f64, target: usize) -> [f64; 2] {
     let decimals = decimals_for(step);
     let first = (lo / step + 1e-9).floor() as i64;
     let last = (hi / step - 1e-9).ceil() as i64;
-    [multiple(first, step, decimals), multiple(last, step, decimals)]
+    [
+        multiple(first, step, decimals),
+        multiple(last, step, decimals),
+    ]
 }
 
 /// A tick label: the value with the ticks' decimals, no "-0".
 pub fn format_tick(value: f64, decimals: usize) -> String {
     let text = format!("{value:.decimals$}");
-    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+    if text
+        .trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
         text.trim_start_matches('-').to_string()
     } else {
         text

@@ -31,6 +31,8 @@ pub struct Ship {
     pub estimated: bool,
     pub approach_speed_m_s: f64,
     pub hull: HullGeometry,
+    /// Beam B, for drawing the ship's outline to scale.
+    pub beam_m: f64,
     pub gravity_m_s2: f64,
     /// m = rho Cb Lpp B T.
     pub mass_kg: f64,
@@ -69,6 +71,7 @@ impl Ship {
                 draft_m,
                 water_density_kg_m3: WATER_DENSITY_KG_M3,
             },
+            beam_m: d.B_m,
             gravity_m_s2: GRAVITY_M_S2,
             mass_kg,
             yaw_inertia_kg_m2: mass_kg * d.kzz_m * d.kzz_m,

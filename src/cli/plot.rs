@@ -1,0 +1,67 @@
+//! `quadrant plot`: one of the paper's figures, or runs overlaid, as PNG and SVG.
+
+use std::path::PathBuf;
+
+use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use crate::condition::Condition;
+use crate::maneuver::{ManeuverRun, RunSetup, simulate};
+use crate::plot::export::{parse_size, write_figures};
+use crate::plot::figures::{FigureName, LabelledRun, build};
+
+#[derive(Debug, clap::Args)]
+pub struct PlotArgs {
+    /// fig5, fig6, fig7, fig8, fig9, fig10, trajectory or timeseries.
+    #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<FigureName>())]
+    figure: FigureName,
+    #[command(flatten)]
+    ship: ShipArgs,
+    /// Condition of the runs: cprm, cprs or csrs (default csrs).
+    #[arg(long, value_parser = parse_condition)]
+    condition: Option<Condition>,
+    /// A run to draw (trajectory, timeseries); repeat to overlay several.
+    #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
+    maneuver: Vec<ManeuverArg>,
+    /// Write the figure as PNG.
+    #[arg(long, value_name = "FILE")]
+    png: PathBuf,
+    /// Also write it as SVG.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Canvas size in pixels.
+    #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = parse_size)]
+    size: (u32, u32),
+}
+
+/// A legend label for a run: the maneuver as the command line wrote it.
+pub fn run_label(spec: &str, run: &ManeuverRun) -> String {
+    format!("{spec} ({})", run.setup.condition)
+}
+
+pub fn run(args: PlotArgs) -> Result<String, String> {
+    let ship = args.ship.load()?;
+    if args.figure.uses_runs() && args.maneuver.is_empty() {
+        return Err(format!(
+            "figure {} draws runs: give at least one --maneuver, e.g. --maneuver turning:-35",
+            args.figure
+        ));
+    }
+    let condition = args.condition.unwrap_or(Condition::Csrs);
+    let mut runs = Vec::new();
+    for arg in &args.maneuver {
+        let mut setup = RunSetup::new(&ship, condition, arg.maneuver.clone());
+        setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
+        let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", arg.spec))?;
+        runs.push(run);
+    }
+    let labelled: Vec<LabelledRun> = runs
+        .iter()
+        .zip(&args.maneuver)
+        .map(|(run, arg)| LabelledRun {
+            label: run_label(&arg.spec, run),
+            run,
+        })
+        .collect();
+    let figure = build(args.figure, &ship, &labelled);
+    write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())?;
+    Ok(String::new())
+}

@@ -1,0 +1,83 @@
+//! Figure export: one layout drawn offscreen by the GPU into a PNG, and written as SVG.
+//! Both files are written atomically.
+
+use std::path::Path;
+
+use super::figure::Figure;
+use super::layout::{Layout, layout, layout_row};
+use super::offscreen::OffscreenRenderer;
+use super::png_export::encode_png;
+use super::svg::to_svg;
+use super::tessellate::tessellate;
+use crate::atomic_write::write_atomically;
+
+/// Canvas sizes accepted at the edges: enough for a thumbnail, small enough for memory.
+pub const MIN_SIZE_PX: u32 = 64;
+pub const MAX_SIZE_PX: u32 = 8192;
+
+/// Parses `WxH` (e.g. `1200x800`).
+pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let invalid = || {
+        format!(
+            "`{text}` is not a size WxH with W and H from {MIN_SIZE_PX} to {MAX_SIZE_PX}, e.g. 1200x800"
+        )
+    };
+    let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(invalid)?;
+    let w: u32 = w.trim().parse().map_err(|_| invalid())?;
+    let h: u32 = h.trim().parse().map_err(|_| invalid())?;
+    if (MIN_SIZE_PX..=MAX_SIZE_PX).contains(&w) && (MIN_SIZE_PX..=MAX_SIZE_PX).contains(&h) {
+        Ok((w, h))
+    } else {
+        Err(invalid())
+    }
+}
+
+/// The laid-out figure as PNG bytes, rendered by `renderer`.
+pub fn png_bytes(renderer: &mut OffscreenRenderer, placed: &Layout) -> Result<Vec<u8>, String> {
+    let image = renderer
+        .render(&tessellate(&placed.scene))
+        .map_err(|e| e.to_string())?;
+    encode_png(&image).map_err(|e| e.to_string())
+}
+
+/// Writes figures, side by side on one canvas, as PNG and/or SVG.
+pub fn write_figures(
+    figures: &[Figure],
+    size: (u32, u32),
+    png: Option<&Path>,
+    svg: Option<&Path>,
+) -> Result<(), String> {
+    let placed = match figures {
+        [one] => layout(one, size.0, size.1),
+        many => layout_row(many, size.0, size.1),
+    };
+    let write = |path: &Path, bytes: &[u8]| {
+        write_atomically(path, bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+    };
+    if let Some(path) = svg {
+        write(path, to_svg(&placed.scene).as_bytes())?;
+    }
+    if let Some(path) = png {
+        let mut renderer = OffscreenRenderer::new().map_err(|e| e.to_string())?;
+        write(path, &png_bytes(&mut renderer, &placed)?)?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes() {
+        assert_eq!(parse_size("1200x800"), Ok((1200, 800)));
+        assert_eq!(parse_size(" 3000X2000 "), Ok((3000, 2000)));
+        for bad in ["1200", "0x800", "12x8", "99999x800", "axb", "1200x-5"] {
+            let message = parse_size(bad).err().unwrap_or_default();
+            assert!(
+                message.contains(bad.trim()) && message.contains("WxH"),
+                "{bad}: {message}"
+            );
+        }
+    }
+}

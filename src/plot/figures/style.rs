@@ -1,0 +1,66 @@
+//! Line styles shared by the figure builders: the paper's black-ink conventions of
+//! Figs. 5-10 and the thin reference lines drawn behind the curves.
+
+use crate::plot::color::Color;
+use crate::plot::figure::{Dash, LineStyle, Series};
+
+/// The near-black ink of the paper's force-breakdown figures.
+pub const INK: Color = Color::rgb(20, 20, 20);
+/// Width of the component curves (ideal fluid, lifting, cross flow, terms).
+pub const COMPONENT_WIDTH: f64 = 1.6;
+/// Width of the total, drawn a little heavier as in the paper.
+pub const TOTAL_WIDTH: f64 = 2.6;
+/// Width of a run's curve in the trajectory and time-history figures.
+pub const RUN_WIDTH: f64 = 2.0;
+
+/// A component curve in ink with the given dash.
+pub fn component(dash: Dash) -> LineStyle {
+    LineStyle {
+        color: INK,
+        width: COMPONENT_WIDTH,
+        dash,
+    }
+}
+
+/// The solid, heavier total.
+pub fn total() -> LineStyle {
+    LineStyle {
+        color: INK,
+        width: TOTAL_WIDTH,
+        dash: Dash::Solid,
+    }
+}
+
+/// The thin grey zero (or other reference) line.
+pub fn reference() -> LineStyle {
+    LineStyle {
+        color: Color::rgb(130, 130, 130),
+        width: 1.0,
+        dash: Dash::Solid,
+    }
+}
+
+/// A vertical reference line at `x` over `[y_from, y_to]`, as an unlabelled series
+/// (a panel's reference lines are horizontal only).
+pub fn vertical_line(x: f64, y_from: f64, y_to: f64) -> Series {
+    Series {
+        label: String::new(),
+        points: vec![[x, y_from], [x, y_to]],
+        style: LineStyle {
+            dash: Dash::Dotted,
+            ..reference()
+        },
+    }
+}
+
+/// The smallest and largest finite y of some series; None if there is none.
+pub fn y_extent<'a>(series: impl IntoIterator<Item = &'a Series>) -> Option<[f64; 2]> {
+    series
+        .into_iter()
+        .flat_map(|s| s.points.iter().map(|p| p[1]))
+        .filter(|y| y.is_finite())
+        .fold(None, |acc, y| match acc {
+            None => Some([y, y]),
+            Some([lo, hi]) => Some([lo.min(y), hi.max(y)]),
+        })
+}

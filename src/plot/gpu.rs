@@ -1,0 +1,367 @@
+//! Draws plot [`Mesh`]es with wgpu, into any render pass: the offscreen renderer's or an
+//! egui_wgpu paint callback's.
+//!
+//! The pipeline blends straight-alpha colours in gamma space, so the target must be a
+//! non-sRGB format (such as `Rgba8Unorm`) for the pixels to match egui and SVG viewers.
+
+use std::mem::size_of;
+
+use bytemuck::{Pod, Zeroable};
+use wgpu::util::DeviceExt;
+
+use super::mesh::{Mesh, Vertex};
+
+const SHADER: &str = include_str!("../../shaders/plot.wgsl");
+
+/// The shader's `View` uniform: where pixels land and the pan/zoom applied to them.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+struct ViewUniform {
+    viewport_px: [f32; 2],
+    scale: [f32; 2],
+    offset: [f32; 2],
+    _pad: [f32; 2],
+}
+
+/// Byte offset of `scale` (then `offset`) in [`ViewUniform`], for partial writes.
+const TRANSFORM_OFFSET: wgpu::BufferAddress = 8;
+
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
+    wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
+
+/// The render pipeline for plot meshes, for one target format and sample count.
+#[derive(Debug)]
+pub struct PlotPipeline {
+    pipeline: wgpu::RenderPipeline,
+    bind_group_layout: wgpu::BindGroupLayout,
+    target_format: wgpu::TextureFormat,
+    sample_count: u32,
+}
+
+impl PlotPipeline {
+    /// `target_format` and `sample_count` must match the render pass it will draw in
+    /// (wgpu rejects a mismatch when drawing).
+    pub fn new(
+        device: &wgpu::Device,
+        target_format: wgpu::TextureFormat,
+        sample_count: u32,
+    ) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("plot shader"),
+            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
+        });
+        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("plot view layout"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(size_of::<ViewUniform>() as u64),
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("plot pipeline layout"),
+            bind_group_layouts: &[Some(&bind_group_layout)],
+            immediate_size: 0,
+        });
+        let blend = wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::SrcAlpha,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
+            },
+        };
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("plot pipeline"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<Vertex>() as wgpu::BufferAddress,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &VERTEX_ATTRIBUTES,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                strip_index_format: None,
+                front_face: wgpu::FrontFace::Ccw,
+                cull_mode: None,
+                unclipped_depth: false,
+                polygon_mode: wgpu::PolygonMode::Fill,
+                conservative: false,
+            },
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState {
+                count: sample_count,
+                mask: !0,
+                alpha_to_coverage_enabled: false,
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_main"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: target_format,
+                    blend: Some(blend),
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            pipeline,
+            bind_group_layout,
+            target_format,
+            sample_count,
+        }
+    }
+
+    pub fn target_format(&self) -> wgpu::TextureFormat {
+        self.target_format
+    }
+
+    pub fn sample_count(&self) -> u32 {
+        self.sample_count
+    }
+
+    /// Copies `mesh` to new GPU buffers, with the identity transform. Empty vertex or
+    /// index lists get no buffer (wgpu rejects zero-size buffers in some uses).
+    pub fn upload(&self, device: &wgpu::Device, mesh: &Mesh) -> GpuMesh {
+        let init = |label, contents: &[u8], usage| {
+            (!contents.is_empty()).then(|| {
+                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                    label: Some(label),
+                    contents,
+                    usage: usage | wgpu::BufferUsages::COPY_DST,
+                })
+            })
+        };
+        let vertices = init(
+            "plot vertices",
+            bytemuck::cast_slice(&mesh.vertices),
+            wgpu::BufferUsages::VERTEX,
+        );
+        let indices = init(
+            "plot indices",
+            bytemuck::cast_slice(&mesh.indices),
+            wgpu::BufferUsages::INDEX,
+        );
+        let view = ViewUniform {
+            viewport_px: viewport_of(mesh),
+            scale: [1.0, 1.0],
+            offset: [0.0, 0.0],
+            _pad: [0.0, 0.0],
+        };
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("plot view"),
+            contents: bytemuck::bytes_of(&view),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("plot view"),
+            layout: &self.bind_group_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            }],
+        });
+        GpuMesh {
+            vertices,
+            indices,
+            index_count: drawable_index_count(mesh),
+            uniform,
+            bind_group,
+        }
+    }
+
+    /// Records the draw of `mesh` (nothing for an empty one). The pass may be any
+    /// lifetime, `'static` included, as egui_wgpu's paint callbacks get.
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh) {
+        let (Some(vertices), Some(indices)) = (&mesh.vertices, &mesh.indices) else {
+            return;
+        };
+        if mesh.index_count == 0 {
+            return;
+        }
+        pass.set_pipeline(&self.pipeline);
+        pass.set_bind_group(0, &mesh.bind_group, &[]);
+        pass.set_vertex_buffer(0, vertices.slice(..));
+        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+    }
+}
+
+/// A mesh on the GPU: vertex and index buffers plus its view uniform and bind group.
+#[derive(Debug)]
+pub struct GpuMesh {
+    vertices: Option<wgpu::Buffer>,
+    indices: Option<wgpu::Buffer>,
+    /// Indices to draw: whole triangles only, and none without vertices.
+    index_count: u32,
+    uniform: wgpu::Buffer,
+    bind_group: wgpu::BindGroup,
+}
+
+impl GpuMesh {
+    /// Replaces the contents with `mesh`, writing into the existing buffers when they
+    /// are big enough (grown to the next power of two when not, so a mesh that grows
+    /// frame by frame reallocates rarely). Sets the viewport to the mesh's size and
+    /// keeps the transform.
+    pub fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
+        write_or_grow(
+            device,
+            queue,
+            &mut self.vertices,
+            "plot vertices",
+            bytemuck::cast_slice(&mesh.vertices),
+            wgpu::BufferUsages::VERTEX,
+        );
+        write_or_grow(
+            device,
+            queue,
+            &mut self.indices,
+            "plot indices",
+            bytemuck::cast_slice(&mesh.indices),
+            wgpu::BufferUsages::INDEX,
+        );
+        self.index_count = drawable_index_count(mesh);
+        queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&viewport_of(mesh)));
+    }
+
+    /// Pans and zooms without re-tessellating: each vertex is drawn at
+    /// `position_px * scale + offset` (in the mesh's pixels). Takes effect at the next
+    /// submission on `queue`.
+    pub fn set_transform(&self, queue: &wgpu::Queue, scale: [f32; 2], offset: [f32; 2]) {
+        let transform = [scale[0], scale[1], offset[0], offset[1]];
+        queue.write_buffer(
+            &self.uniform,
+            TRANSFORM_OFFSET,
+            bytemuck::cast_slice(&transform),
+        );
+    }
+
+    /// How many indices a draw uses (0 for an empty mesh).
+    pub fn index_count(&self) -> u32 {
+        self.index_count
+    }
+}
+
+/// The mesh's canvas size, never zero so the shader does not divide by it.
+fn viewport_of(mesh: &Mesh) -> [f32; 2] {
+    [mesh.width_px.max(1) as f32, mesh.height_px.max(1) as f32]
+}
+
+/// Whole triangles only, and nothing without vertices (indices would read a stale or
+/// missing vertex buffer).
+fn drawable_index_count(mesh: &Mesh) -> u32 {
+    if mesh.vertices.is_empty() {
+        return 0;
+    }
+    let whole = mesh.indices.len() - mesh.indices.len() % 3;
+    // u32::MAX is a multiple of 3, so the clamp keeps whole triangles.
+    u32::try_from(whole).unwrap_or(u32::MAX)
+}
+
+/// Writes `data` into `buffer`, replacing the buffer by a bigger one when it is missing
+/// or too small. Empty data leaves the buffer as it is, for reuse.
+fn write_or_grow(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    buffer: &mut Option<wgpu::Buffer>,
+    label: &str,
+    data: &[u8],
+    usage: wgpu::BufferUsages,
+) {
+    if data.is_empty() {
+        return;
+    }
+    let needed = data.len() as wgpu::BufferAddress;
+    if buffer.as_ref().is_none_or(|b| b.size() < needed) {
+        let max = device.limits().max_buffer_size & !(wgpu::COPY_BUFFER_ALIGNMENT - 1);
+        let grown = needed.checked_next_power_of_two().unwrap_or(needed);
+        let size = grown.min(max).max(needed);
+        *buffer = Some(device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: usage | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        }));
+    }
+    if let Some(buffer) = buffer {
+        queue.write_buffer(buffer, 0, data);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::offscreen::OffscreenRenderer;
+
+    /// egui_wgpu keeps paint-callback resources in a `Send + Sync` type map.
+    #[test]
+    fn pipeline_and_mesh_can_live_in_egui_callback_resources() {
+        fn send_sync<T: Send + Sync + 'static>() {}
+        send_sync::<PlotPipeline>();
+        send_sync::<GpuMesh>();
+    }
+
+    #[test]
+    fn empty_meshes_get_no_buffers_and_buffers_grow_by_powers_of_two() {
+        let renderer = OffscreenRenderer::new().unwrap_or_else(|e| panic!("{e}"));
+        let (device, queue) = renderer.device_and_queue();
+        let pipeline = PlotPipeline::new(device, wgpu::TextureFormat::Rgba8Unorm, 1);
+        let empty = Mesh {
+            width_px: 10,
+            height_px: 10,
+            ..Mesh::default()
+        };
+        let mut gpu_mesh = pipeline.upload(device, &empty);
+        assert!(gpu_mesh.vertices.is_none() && gpu_mesh.indices.is_none());
+        assert_eq!(gpu_mesh.index_count(), 0);
+
+        let vertex = Vertex {
+            position_px: [0.0, 0.0],
+            color: [1.0; 4],
+        };
+        let mesh = Mesh {
+            vertices: vec![vertex; 3],
+            indices: vec![0, 1, 2, 0],
+            ..empty.clone()
+        };
+        gpu_mesh.update(device, queue, &mesh);
+        let size = |b: &Option<wgpu::Buffer>| b.as_ref().map(wgpu::Buffer::size);
+        assert_eq!(
+            size(&gpu_mesh.vertices),
+            Some(128),
+            "3 vertices of 24 bytes"
+        );
+        assert_eq!(size(&gpu_mesh.indices), Some(16));
+        assert_eq!(gpu_mesh.index_count(), 3, "whole triangles only");
+
+        // Emptied again: the buffers stay for reuse, but nothing is drawn.
+        gpu_mesh.update(device, queue, &empty);
+        assert_eq!(size(&gpu_mesh.vertices), Some(128));
+        assert_eq!(gpu_mesh.index_count(), 0);
+
+        // Indices without vertices draw nothing either.
+        let dangling = Mesh {
+            indices: vec![0, 1, 2],
+            ..empty
+        };
+        gpu_mesh.update(device, queue, &dangling);
+        assert_eq!(gpu_mesh.index_count(), 0);
+    }
+}
