@@ -21,6 +21,9 @@ pub struct PlotArgs {
     /// A run to draw (trajectory, timeseries); repeat to overlay several.
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Vec<ManeuverArg>,
+    /// Fixed duration of every run in seconds (e.g. to compare a turn with crashbacks).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    duration: Option<f64>,
     /// Write the figure as PNG.
     #[arg(long, value_name = "FILE")]
     png: PathBuf,
@@ -50,6 +53,7 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
     for arg in &args.maneuver {
         let mut setup = RunSetup::new(&ship, condition, arg.maneuver.clone());
         setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
+        setup.duration_s = args.duration;
         let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", arg.spec))?;
         runs.push(run);
     }

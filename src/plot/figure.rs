@@ -83,6 +83,8 @@ pub struct Axis {
     pub label: String,
     /// Fixed range; None fits the data with a margin and rounds to ticks.
     pub range: Option<[f64; 2]>,
+    /// Fixed tick spacing (30 deg on the paper's angle axes); None picks a round step.
+    pub tick_step: Option<f64>,
 }
 
 impl Axis {
@@ -90,6 +92,7 @@ impl Axis {
         Self {
             label: label.into(),
             range: None,
+            tick_step: None,
         }
     }
 
@@ -97,6 +100,14 @@ impl Axis {
         Self {
             label: label.into(),
             range: Some([from, to]),
+            tick_step: None,
+        }
+    }
+
+    pub fn with_tick_step(self, step: f64) -> Self {
+        Self {
+            tick_step: Some(step),
+            ..self
         }
     }
 }

@@ -8,7 +8,7 @@ use super::figure::{Dash, Figure, LegendPosition, LineStyle, Panel};
 use super::font::font;
 use super::scene::{Anchor, Item, Scene};
 use super::simplify::{TOLERANCE_PX as SIMPLIFY_TOLERANCE_PX, simplify_runs};
-use super::ticks::{Ticks, fit_range, format_tick, ticks};
+use super::ticks::{Ticks, fit_range, format_tick, ticks, ticks_every};
 
 /// The size at which text and line sizes are as specified.
 pub const REFERENCE_SIZE_PX: [f64; 2] = [1200.0, 800.0];
@@ -321,8 +321,13 @@ fn draw_panel(
 ) {
     let s = m.scale;
     let r = placed.rect;
-    let x_ticks = ticks(placed.x_range[0], placed.x_range[1], targets.0);
-    let y_ticks = ticks(placed.y_range[0], placed.y_range[1], targets.1);
+    let axis_ticks =
+        |axis: &super::figure::Axis, range: [f64; 2], target: usize| match axis.tick_step {
+            Some(step) => ticks_every(range[0], range[1], step, target),
+            None => ticks(range[0], range[1], target),
+        };
+    let x_ticks = axis_ticks(&panel.x, placed.x_range, targets.0);
+    let y_ticks = axis_ticks(&panel.y, placed.y_range, targets.1);
     let grid = |items: &mut Vec<Item>, ticks: &Ticks, vertical: bool| {
         for &v in &ticks.values {
             let (a, b) = if vertical {

@@ -39,6 +39,27 @@ fn multiple(k: i64, step: f64, decimals: usize) -> f64 {
     if value == 0.0 { 0.0 } else { value }
 }
 
+/// Ticks every `step` inside [from, to]; falls back to [`ticks`] for a step that would
+/// give too few or too many.
+pub fn ticks_every(from: f64, to: f64, step: f64, target: usize) -> Ticks {
+    let span = (to - from).abs();
+    let count = span / step;
+    if !(step > 0.0 && step.is_finite() && (1.0..=50.0).contains(&count)) {
+        return ticks(from, to, target);
+    }
+    let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
+    let decimals = decimals_for(step);
+    let first = (lo / step - 1e-9).ceil() as i64;
+    let last = (hi / step + 1e-9).floor() as i64;
+    Ticks {
+        values: (first..=last)
+            .map(|k| multiple(k, step, decimals))
+            .collect(),
+        step,
+        decimals,
+    }
+}
+
 /// About `target` ticks inside [from, to] (either order).
 pub fn ticks(from: f64, to: f64, target: usize) -> Ticks {
     let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
@@ -134,6 +155,17 @@ mod tests {
         assert_eq!(fit_range(-1835.0, 0.0, 5), [-2000.0, 0.0]);
         assert_eq!(fit_range(5.0, 5.0, 5), [4.4, 5.6]);
         assert_eq!(fit_range(f64::NAN, 1.0, 5), [0.0, 1.0]);
+    }
+
+    #[test]
+    fn fixed_steps() {
+        assert_eq!(
+            ticks_every(0.0, 180.0, 30.0, 5).values,
+            vec![0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0]
+        );
+        assert_eq!(ticks_every(-180.0, 180.0, 90.0, 5).values.len(), 5);
+        // A step that does not fit the range falls back to round ticks.
+        assert_eq!(ticks_every(0.0, 1.0, 30.0, 4).step, 0.25);
     }
 
     #[test]

@@ -52,7 +52,7 @@ fn mechanism_series(
 
 /// The 0..180 deg axis of Figs. 5-7 (the paper ticks it every 30 deg).
 fn angle_axis(label: &str) -> Axis {
-    Axis::with_range(label, 0.0, 180.0)
+    Axis::with_range(label, 0.0, 180.0).with_tick_step(30.0)
 }
 
 /// A panel with a zero line; the legend only where asked (the paper's common legend).

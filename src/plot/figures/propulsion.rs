@@ -32,7 +32,8 @@ pub fn fig9(ship: &Ship) -> Figure {
             "advance angle eps = atan(u_p / 0.7 pi n D) (deg)",
             -180.0,
             180.0,
-        ),
+        )
+        .with_tick_step(45.0),
         Axis::new("C_T*, 10 C_Q*"),
     );
     panel.series.push(Series {
@@ -75,7 +76,7 @@ pub fn fig10(ship: &Ship) -> Figure {
             "Rudder lift and drag at u_p / ubar_R = {}",
             curves.slipstream_ratio
         ),
-        Axis::with_range("effective rudder angle delta_e (deg)", 0.0, 180.0),
+        Axis::with_range("effective rudder angle delta_e (deg)", 0.0, 180.0).with_tick_step(30.0),
         Axis::new("C_LR, C_DR"),
     );
     panel.series.push(Series {
