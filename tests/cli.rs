@@ -231,3 +231,116 @@ fn help_succeeds() {
         .success()
         .stdout(predicate::str::contains("validate"));
 }
+
+#[cfg(feature = "plot")]
+mod plot {
+    use super::*;
+
+    fn png_size(path: &std::path::Path) -> (u32, u32) {
+        let bytes = std::fs::read(path).unwrap();
+        let image = quadrant::plot::png_export::decode_png(&bytes).unwrap();
+        (image.width, image.height)
+    }
+
+    #[test]
+    fn every_paper_figure_exports_png_and_svg() {
+        let dir = tempfile::tempdir().unwrap();
+        for figure in ["fig5", "fig6", "fig7", "fig8", "fig9", "fig10"] {
+            let png = dir.path().join(format!("{figure}.png"));
+            let svg = dir.path().join(format!("{figure}.svg"));
+            let (code, _, stderr) = output(&[
+                "plot",
+                "--figure",
+                figure,
+                "--png",
+                png.to_str().unwrap(),
+                "--svg",
+                svg.to_str().unwrap(),
+                "--size",
+                "640x480",
+            ]);
+            assert_eq!(code, 0, "{figure}: {stderr}");
+            assert_eq!(png_size(&png), (640, 480));
+            let text = std::fs::read_to_string(&svg).unwrap();
+            let document = roxmltree::Document::parse(&text).unwrap();
+            assert!(
+                document
+                    .descendants()
+                    .any(|n| n.has_tag_name("text")
+                        && n.text().is_some_and(|t| t.starts_with("Fig.")))
+            );
+        }
+    }
+
+    #[test]
+    fn runs_plot_their_trajectory_and_time_histories() {
+        let dir = tempfile::tempdir().unwrap();
+        let png = dir.path().join("run.png");
+        let svg = dir.path().join("run.svg");
+        let (code, stdout, stderr) = output(&[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "crashback:-35",
+            "--png",
+            png.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+            "--json",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        assert!(stdout.contains("head_reach_m"));
+        assert_eq!(png_size(&png), (1800, 900));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        for label in ["x0 (m)", "t (s)", "crashback:-35 (CSRS)"] {
+            assert!(text.contains(label), "{label} missing");
+        }
+        let overlay = dir.path().join("overlay.png");
+        let (code, _, stderr) = output(&[
+            "plot",
+            "--figure",
+            "trajectory",
+            "--maneuver",
+            "turning:-35",
+            "--maneuver",
+            "turning:35",
+            "--duration",
+            "600",
+            "--png",
+            overlay.to_str().unwrap(),
+            "--size",
+            "3000x2000",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        assert_eq!(png_size(&overlay), (3000, 2000));
+    }
+
+    #[test]
+    fn plot_errors_are_one_line() {
+        assert_one_line_error(
+            &["plot", "--figure", "fig99", "--png", "x.png"],
+            "fig5, fig6",
+        );
+        assert_one_line_error(
+            &["plot", "--figure", "trajectory", "--png", "x.png"],
+            "--maneuver",
+        );
+        assert_one_line_error(
+            &[
+                "plot", "--figure", "fig5", "--png", "x.png", "--size", "10x10",
+            ],
+            "WxH",
+        );
+        assert_one_line_error(
+            &[
+                "plot",
+                "--figure",
+                "fig5",
+                "--png",
+                "/nonexistent/dir/x.png",
+            ],
+            "/nonexistent/dir/x.png",
+        );
+    }
+}

@@ -91,23 +91,37 @@ struct Targets {
 }
 
 impl OffscreenRenderer {
-    /// Opens the best adapter there is: a hardware GPU first, else a software one
-    /// (Vulkan before GL). `WGPU_BACKEND` (e.g. `gl`) narrows the choice.
+    /// Opens the best adapter there is: a hardware GPU first, else a software one.
+    /// Backends are tried one group at a time (Vulkan, Metal and DX12 before GL), so
+    /// that GL's EGL start-up, which probes for a Wayland display and complains on
+    /// stderr without one, only runs when nothing else renders. `WGPU_BACKEND` (e.g.
+    /// `gl`) narrows the choice.
     pub fn new() -> Result<Self, RenderError> {
-        let instance = wgpu::Instance::new(
-            wgpu::InstanceDescriptor {
-                backends: wgpu::Backends::all(),
-                ..wgpu::InstanceDescriptor::new_without_display_handle()
+        let mut last_error = String::from("no backend tried");
+        let mut found = None;
+        for backends in [wgpu::Backends::PRIMARY, wgpu::Backends::SECONDARY] {
+            let instance = wgpu::Instance::new(
+                wgpu::InstanceDescriptor {
+                    backends,
+                    ..wgpu::InstanceDescriptor::new_without_display_handle()
+                }
+                .with_env(),
+            );
+            let request = instance.request_adapter(&wgpu::RequestAdapterOptions {
+                power_preference: wgpu::PowerPreference::HighPerformance,
+                force_fallback_adapter: false,
+                compatible_surface: None,
+                apply_limit_buckets: false,
+            });
+            match pollster::block_on(request) {
+                Ok(adapter) => {
+                    found = Some(adapter);
+                    break;
+                }
+                Err(e) => last_error = one_line(e),
             }
-            .with_env(),
-        );
-        let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
-            power_preference: wgpu::PowerPreference::HighPerformance,
-            force_fallback_adapter: false,
-            compatible_surface: None,
-            apply_limit_buckets: false,
-        }))
-        .map_err(|e| RenderError::NoAdapter(one_line(e)))?;
+        }
+        let adapter = found.ok_or(RenderError::NoAdapter(last_error))?;
 
         let flags = adapter.get_texture_format_features(FORMAT).flags;
         let sample_count = if flags.sample_count_supported(MSAA_SAMPLES)
