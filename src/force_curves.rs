@@ -1,6 +1,6 @@
 //! The data behind the paper's force-breakdown figures (Figs. 5-10), computed from a
 //! ship's current coefficients. Pure functions of a [`Ship`]; the plot front end
-//! ([`crate::plot`]) draws them, this module knows nothing about drawing.
+//! (`crate::plot`) draws them, this module knows nothing about drawing.
 //!
 //! Figs. 5-7 show the hull's steady hydrodynamic forces only: no propeller, no rudder,
 //! no resistance and no inertia terms (m u r). Forces are made dimensionless with the

@@ -3,9 +3,12 @@
 //! The core (model, simulation, maneuvers, characteristics) depends on no GUI or GPU
 //! crate; front ends build on it.
 
+#[cfg(feature = "app")]
+pub mod app;
 pub mod atomic_write;
 pub mod characteristics;
 pub mod cli;
+pub mod coefficients;
 pub mod condition;
 pub mod force_curves;
 pub mod history_csv;

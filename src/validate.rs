@@ -232,3 +232,64 @@ pub fn validate(
         table5: table5?,
     })
 }
+
+/// The paper's printed characteristics for a maneuver of the tanker at 15 kn, where
+/// Table 4 or Table 5 has that row.
+pub fn paper_values(condition: Condition, maneuver: &Maneuver) -> Option<Vec<(String, f64)>> {
+    let rows = match maneuver {
+        Maneuver::Zigzag(_) => read_reference(TABLE4_CSV, "table 4", 3, |k| {
+            Maneuver::Zigzag(Zigzag {
+                rudder_angle_rad: k[0].to_radians(),
+                heading_switch_rad: k[1].to_radians(),
+            })
+        }),
+        Maneuver::Turning(_) => read_reference(TABLE5_CSV, "table 5", 2, |k| {
+            Maneuver::Turning(Turning {
+                rudder_angle_rad: k[0].to_radians(),
+            })
+        }),
+        _ => return None,
+    }
+    .ok()?;
+    let same = |a: f64, b: f64| (a - b).abs() < 1e-9;
+    rows.into_iter()
+        .find(|row| {
+            row.condition == condition
+                && match (&row.maneuver, maneuver) {
+                    (Maneuver::Zigzag(a), Maneuver::Zigzag(b)) => {
+                        same(a.rudder_angle_rad, b.rudder_angle_rad)
+                            && same(a.heading_switch_rad, b.heading_switch_rad)
+                    }
+                    (Maneuver::Turning(a), Maneuver::Turning(b)) => {
+                        same(a.rudder_angle_rad, b.rudder_angle_rad)
+                    }
+                    _ => false,
+                }
+        })
+        .map(|row| row.values)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_rows_are_found_by_condition_and_maneuver() {
+        let turn = Maneuver::Turning(Turning {
+            rudder_angle_rad: (-35f64).to_radians(),
+        });
+        let values = paper_values(Condition::Csrs, &turn).unwrap_or_default();
+        assert!(values.contains(&("tactical_diameter_m".to_string(), 1167.0)));
+        let zigzag = Maneuver::Zigzag(Zigzag {
+            rudder_angle_rad: 20f64.to_radians(),
+            heading_switch_rad: 20f64.to_radians(),
+        });
+        let values = paper_values(Condition::Cprm, &zigzag).unwrap_or_default();
+        assert!(values.contains(&("alpha_01_deg".to_string(), 8.5)));
+        assert!(paper_values(Condition::Cprs, &zigzag).is_none());
+        let odd = Maneuver::Turning(Turning {
+            rudder_angle_rad: 7f64.to_radians(),
+        });
+        assert!(paper_values(Condition::Csrs, &odd).is_none());
+    }
+}

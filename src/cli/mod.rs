@@ -1,6 +1,8 @@
 //! The command line: `quadrant validate`, `spp` and `run`. Every error is one line on
 //! stderr and a non-zero exit status.
 
+#[cfg(feature = "app")]
+mod gui;
 #[cfg(feature = "plot")]
 mod plot;
 mod run;
@@ -28,8 +30,9 @@ pub const TANKER_TOML: &str = include_str!("../../ships/tanker.toml");
     about = "Four-quadrant ship maneuvering simulator (Oltmann & Sharma 1984)"
 )]
 struct Cli {
+    /// Without a command: the desktop app (`quadrant gui`).
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -43,6 +46,9 @@ enum Command {
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
+    /// Open the desktop app (also what `quadrant` alone does).
+    #[cfg(feature = "app")]
+    Gui(gui::GuiArgs),
 }
 
 /// Ship and speed, shared by the commands that simulate.
@@ -136,12 +142,25 @@ pub fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let result = match cli.command {
+    #[cfg(feature = "app")]
+    let command = cli
+        .command
+        .unwrap_or_else(|| Command::Gui(gui::GuiArgs::default()));
+    #[cfg(not(feature = "app"))]
+    let Some(command) = cli.command else {
+        eprintln!(
+            "error: give a command (validate, spp, run); this build has no desktop app (see --help)"
+        );
+        return ExitCode::from(2);
+    };
+    let result = match command {
         Command::Validate(args) => validate::run(args),
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
+        #[cfg(feature = "app")]
+        Command::Gui(args) => gui::run(args),
     };
     match result {
         Ok(text) => {

@@ -1,0 +1,144 @@
+//! Figures on screen: the plot engine's mesh drawn by [`PlotPipeline`] into a 4x MSAA
+//! texture on egui's own wgpu device, resolved and handed to egui as a native texture.
+//! This keeps the figure anti-aliased whatever egui's own multisampling is.
+
+use eframe::egui;
+use eframe::egui_wgpu::RenderState;
+use eframe::wgpu;
+
+use crate::plot::gpu::{GpuMesh, PlotPipeline};
+use crate::plot::mesh::Mesh;
+
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+const SAMPLES: u32 = 4;
+
+struct Targets {
+    size: (u32, u32),
+    msaa: wgpu::TextureView,
+    resolve: wgpu::TextureView,
+}
+
+pub struct PlotTexture {
+    pipeline: PlotPipeline,
+    mesh: Option<GpuMesh>,
+    targets: Option<Targets>,
+    texture_id: Option<egui::TextureId>,
+}
+
+fn target(
+    device: &wgpu::Device,
+    size: (u32, u32),
+    samples: u32,
+    usage: wgpu::TextureUsages,
+) -> wgpu::TextureView {
+    device
+        .create_texture(&wgpu::TextureDescriptor {
+            label: Some("quadrant plot"),
+            size: wgpu::Extent3d {
+                width: size.0,
+                height: size.1,
+                depth_or_array_layers: 1,
+            },
+            mip_level_count: 1,
+            sample_count: samples,
+            dimension: wgpu::TextureDimension::D2,
+            format: FORMAT,
+            usage,
+            view_formats: &[],
+        })
+        .create_view(&wgpu::TextureViewDescriptor::default())
+}
+
+impl PlotTexture {
+    pub fn new(render_state: &RenderState) -> Self {
+        Self {
+            pipeline: PlotPipeline::new(&render_state.device, FORMAT, SAMPLES),
+            mesh: None,
+            targets: None,
+            texture_id: None,
+        }
+    }
+
+    pub fn texture_id(&self) -> Option<egui::TextureId> {
+        self.texture_id
+    }
+
+    /// Draws `mesh` and returns the egui texture showing it.
+    pub fn draw(&mut self, render_state: &RenderState, mesh: &Mesh) -> Option<egui::TextureId> {
+        let (device, queue) = (&render_state.device, &render_state.queue);
+        let size = (mesh.width_px.max(1), mesh.height_px.max(1));
+        let max = device.limits().max_texture_dimension_2d;
+        if size.0 > max || size.1 > max {
+            return None;
+        }
+        let resized = self.targets.as_ref().is_none_or(|t| t.size != size);
+        if resized {
+            self.targets = Some(Targets {
+                size,
+                msaa: target(
+                    device,
+                    size,
+                    SAMPLES,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                ),
+                resolve: target(
+                    device,
+                    size,
+                    1,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+                ),
+            });
+        }
+        match &mut self.mesh {
+            Some(gpu) => gpu.update(device, queue, mesh),
+            None => self.mesh = Some(self.pipeline.upload(device, mesh)),
+        }
+        let targets = self.targets.as_ref()?;
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("quadrant plot"),
+        });
+        {
+            let [r, g, b, a] = mesh.background.map(f64::from);
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("quadrant plot"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.msaa,
+                    depth_slice: None,
+                    resolve_target: Some(&targets.resolve),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if let Some(gpu) = &self.mesh {
+                self.pipeline.draw(&mut pass, gpu);
+            }
+        }
+        queue.submit([encoder.finish()]);
+        let mut renderer = render_state.renderer.write();
+        match self.texture_id {
+            Some(id) if resized => {
+                renderer.update_egui_texture_from_wgpu_texture(
+                    device,
+                    &targets.resolve,
+                    wgpu::FilterMode::Linear,
+                    id,
+                );
+            }
+            Some(_) => {}
+            None => {
+                self.texture_id = Some(renderer.register_native_texture(
+                    device,
+                    &targets.resolve,
+                    wgpu::FilterMode::Linear,
+                ));
+            }
+        }
+        self.texture_id
+    }
+}

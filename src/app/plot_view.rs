@@ -1,0 +1,190 @@
+//! One plot on screen: its figures laid out at the widget's pixel size, drawn by the
+//! GPU into a texture, with pan (drag), zoom (scroll), fit (double click) and a
+//! readout of the data under the pointer.
+
+use std::collections::HashMap;
+
+use eframe::egui;
+use eframe::egui_wgpu::RenderState;
+
+use super::plot_texture::PlotTexture;
+use crate::plot::figure::Figure;
+use crate::plot::layout::{Layout, PanelLayout, layout, layout_row};
+use crate::plot::tessellate::tessellate;
+
+/// Panned or zoomed ranges of one panel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Ranges {
+    x: [f64; 2],
+    y: [f64; 2],
+}
+
+#[derive(Default)]
+pub struct PlotView {
+    texture: Option<PlotTexture>,
+    overrides: HashMap<usize, Ranges>,
+    placed: Option<Layout>,
+    /// What the texture shows: (revision, size, zoom state); redraw only when it changes.
+    drawn: Option<(u64, [u32; 2], u64)>,
+    zoom_revision: u64,
+}
+
+impl PlotView {
+    /// Back to the data's own ranges.
+    pub fn fit(&mut self) {
+        self.overrides.clear();
+        self.zoom_revision += 1;
+    }
+
+    /// The figures with the user's ranges applied.
+    fn zoomed(&self, figures: &[Figure]) -> Vec<Figure> {
+        let mut index = 0;
+        figures
+            .iter()
+            .map(|figure| {
+                let mut figure = figure.clone();
+                for panel in &mut figure.panels {
+                    if let Some(r) = self.overrides.get(&index) {
+                        panel.x.range = Some(r.x);
+                        panel.y.range = Some(r.y);
+                    }
+                    index += 1;
+                }
+                figure
+            })
+            .collect()
+    }
+
+    fn panel_at(&self, pointer_px: [f64; 2]) -> Option<(usize, PanelLayout)> {
+        let placed = self.placed.as_ref()?;
+        placed.panels.iter().copied().enumerate().find(|(_, p)| {
+            let r = p.rect;
+            pointer_px[0] >= r.left
+                && pointer_px[0] <= r.right
+                && pointer_px[1] >= r.top
+                && pointer_px[1] <= r.bottom
+        })
+    }
+
+    /// Shows the figures in all the space `ui` has. `revision` changes when the figures do.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        render_state: Option<&RenderState>,
+        figures: &[Figure],
+        revision: u64,
+    ) {
+        let rect = ui.available_rect_before_wrap();
+        let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+        let scale = f64::from(ui.ctx().pixels_per_point());
+        let size = [
+            (f64::from(rect.width()) * scale).round().max(1.0) as u32,
+            (f64::from(rect.height()) * scale).round().max(1.0) as u32,
+        ];
+        let to_px = |p: egui::Pos2| {
+            [
+                f64::from(p.x - rect.min.x) * scale,
+                f64::from(p.y - rect.min.y) * scale,
+            ]
+        };
+        self.handle_input(ui, &response, to_px);
+
+        let key = (revision, size, self.zoom_revision);
+        if self.drawn != Some(key) || self.placed.is_none() {
+            let zoomed = self.zoomed(figures);
+            let placed = match zoomed.as_slice() {
+                [one] => layout(one, size[0], size[1]),
+                many => layout_row(many, size[0], size[1]),
+            };
+            if let Some(render_state) = render_state {
+                let texture = self
+                    .texture
+                    .get_or_insert_with(|| PlotTexture::new(render_state));
+                texture.draw(render_state, &tessellate(&placed.scene));
+            }
+            self.placed = Some(placed);
+            self.drawn = Some(key);
+        }
+        if let Some(id) = self.texture.as_ref().and_then(PlotTexture::texture_id) {
+            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+            ui.painter().image(id, rect, uv, egui::Color32::WHITE);
+        } else {
+            ui.painter().text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                "no GPU renderer: plots need wgpu",
+                egui::FontId::proportional(16.0),
+                egui::Color32::DARK_RED,
+            );
+        }
+        if let Some(pointer) = response.hover_pos()
+            && let Some((_, panel)) = self.panel_at(to_px(pointer))
+        {
+            let [x, y] = panel.to_data(to_px(pointer));
+            let text = format!("x = {}\ny = {}", readout(x), readout(y));
+            let painter = ui.painter();
+            let galley =
+                painter.layout_no_wrap(text, egui::FontId::monospace(12.0), egui::Color32::BLACK);
+            let at = pointer + egui::vec2(14.0, 10.0);
+            let frame = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
+            painter.rect_filled(
+                frame,
+                3.0,
+                egui::Color32::from_rgba_unmultiplied(255, 255, 240, 230),
+            );
+            painter.galley(at, galley, egui::Color32::BLACK);
+        }
+    }
+
+    fn handle_input(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        to_px: impl Fn(egui::Pos2) -> [f64; 2],
+    ) {
+        if response.double_clicked() {
+            self.fit();
+            return;
+        }
+        let Some(pointer) = response.hover_pos() else {
+            return;
+        };
+        let Some((index, panel)) = self.panel_at(to_px(pointer)) else {
+            return;
+        };
+        let current = self.overrides.get(&index).copied().unwrap_or(Ranges {
+            x: panel.x_range,
+            y: panel.y_range,
+        });
+        let mut next = current;
+        if response.dragged() {
+            let delta = response.drag_delta();
+            let here = panel.to_data(to_px(pointer));
+            let before = panel.to_data(to_px(pointer - delta));
+            let shift = [before[0] - here[0], before[1] - here[1]];
+            next.x = [current.x[0] + shift[0], current.x[1] + shift[0]];
+            next.y = [current.y[0] + shift[1], current.y[1] + shift[1]];
+        }
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            let factor = (-f64::from(scroll) * 0.002).exp();
+            let at = panel.to_data(to_px(pointer));
+            let zoom = |r: [f64; 2], c: f64| [c + (r[0] - c) * factor, c + (r[1] - c) * factor];
+            next.x = zoom(next.x, at[0]);
+            next.y = zoom(next.y, at[1]);
+        }
+        if next != current {
+            self.overrides.insert(index, next);
+            self.zoom_revision += 1;
+        }
+    }
+}
+
+fn readout(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude != 0.0 && !(1e-3..1e5).contains(&magnitude) {
+        format!("{value:.4e}")
+    } else {
+        format!("{value:.4}")
+    }
+}

@@ -1,0 +1,318 @@
+//! What the app is working on, apart from how it is drawn: the ship file as loaded and
+//! as edited, the condition, speed and maneuver, and the two runs (edited and ghost).
+//! Every edit re-simulates at once on the worker.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Duration;
+
+use crate::coefficients::{Coefficient, catalogue};
+use crate::condition::Condition;
+use crate::maneuver::crashback::Crashback;
+use crate::maneuver::turning::Turning;
+use crate::maneuver::zigzag::Zigzag;
+use crate::maneuver::{Maneuver, ManeuverRun, OrderSchedule, RunSetup};
+use crate::ship::Ship;
+use crate::ship::file::ShipFile;
+use crate::ship::io::{load_ship_file, parse_ship_file};
+use crate::ship::validate::validate;
+use crate::units::knots_to_m_s;
+
+use super::worker::{RunRole, Worker};
+
+/// The maneuver editor's state; angles in degrees as the user types them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ManeuverEditor {
+    pub kind: ManeuverKind,
+    pub zigzag_rudder_deg: f64,
+    pub zigzag_heading_deg: f64,
+    pub turning_rudder_deg: f64,
+    pub crashback_rudder_deg: f64,
+    pub orders: Option<OrderSchedule>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ManeuverKind {
+    Zigzag,
+    Turning,
+    Crashback,
+    Orders,
+}
+
+impl ManeuverKind {
+    pub const ALL: [ManeuverKind; 4] = [
+        ManeuverKind::Zigzag,
+        ManeuverKind::Turning,
+        ManeuverKind::Crashback,
+        ManeuverKind::Orders,
+    ];
+
+    pub fn title(self) -> &'static str {
+        match self {
+            ManeuverKind::Zigzag => "Zigzag",
+            ManeuverKind::Turning => "Turning circle",
+            ManeuverKind::Crashback => "Crashback",
+            ManeuverKind::Orders => "Timed orders",
+        }
+    }
+}
+
+impl Default for ManeuverEditor {
+    fn default() -> Self {
+        Self {
+            kind: ManeuverKind::Zigzag,
+            zigzag_rudder_deg: 20.0,
+            zigzag_heading_deg: 20.0,
+            turning_rudder_deg: -35.0,
+            crashback_rudder_deg: 0.0,
+            orders: None,
+        }
+    }
+}
+
+impl ManeuverEditor {
+    pub fn from_maneuver(maneuver: &Maneuver) -> Self {
+        let mut editor = Self::default();
+        match maneuver {
+            Maneuver::Zigzag(z) => {
+                editor.kind = ManeuverKind::Zigzag;
+                editor.zigzag_rudder_deg = z.rudder_angle_rad.to_degrees();
+                editor.zigzag_heading_deg = z.heading_switch_rad.to_degrees();
+            }
+            Maneuver::Turning(t) => {
+                editor.kind = ManeuverKind::Turning;
+                editor.turning_rudder_deg = t.rudder_angle_rad.to_degrees();
+            }
+            Maneuver::Crashback(c) => {
+                editor.kind = ManeuverKind::Crashback;
+                editor.crashback_rudder_deg = c.rudder_angle_rad.to_degrees();
+            }
+            Maneuver::Orders(o) => {
+                editor.kind = ManeuverKind::Orders;
+                editor.orders = Some(o.clone());
+            }
+        }
+        editor
+    }
+
+    pub fn maneuver(&self) -> Result<Maneuver, String> {
+        Ok(match self.kind {
+            ManeuverKind::Zigzag => Maneuver::Zigzag(Zigzag {
+                rudder_angle_rad: self.zigzag_rudder_deg.to_radians(),
+                heading_switch_rad: self.zigzag_heading_deg.to_radians(),
+            }),
+            ManeuverKind::Turning => Maneuver::Turning(Turning {
+                rudder_angle_rad: self.turning_rudder_deg.to_radians(),
+            }),
+            ManeuverKind::Crashback => Maneuver::Crashback(Crashback {
+                rudder_angle_rad: self.crashback_rudder_deg.to_radians(),
+            }),
+            ManeuverKind::Orders => Maneuver::Orders(
+                self.orders
+                    .clone()
+                    .ok_or("open an orders file (TOML with [[order]] entries) first")?,
+            ),
+        })
+    }
+
+    /// A short label for legends, like the command line's SPEC.
+    pub fn label(&self) -> String {
+        match self.kind {
+            ManeuverKind::Zigzag => format!(
+                "zigzag {}/{}",
+                self.zigzag_rudder_deg, self.zigzag_heading_deg
+            ),
+            ManeuverKind::Turning => format!("turning {} deg", self.turning_rudder_deg),
+            ManeuverKind::Crashback => {
+                format!("crashback, rudder {} deg", self.crashback_rudder_deg)
+            }
+            ManeuverKind::Orders => self
+                .orders
+                .as_ref()
+                .map_or("orders".into(), |o| format!("orders {}", o.origin)),
+        }
+    }
+}
+
+/// The ship file bundled with the program.
+pub const BUNDLED_TANKER: &str = "ships/tanker.toml (bundled)";
+
+pub struct Session {
+    /// Where the ship came from (a path, or the bundled tanker).
+    pub ship_origin: String,
+    /// The file's values: the ghost's ship and what "reset" restores.
+    pub file: ShipFile,
+    pub edited: ShipFile,
+    pub coefficients: Vec<Coefficient>,
+    pub condition: Condition,
+    pub speed_kn: f64,
+    pub editor: ManeuverEditor,
+    pub current: Option<Arc<ManeuverRun>>,
+    pub ghost: Option<Arc<ManeuverRun>>,
+    /// Why the last edit could not be simulated, if it could not.
+    pub problem: Option<String>,
+    /// Bumped whenever a run or the edited ship changes, so views know to redraw.
+    pub revision: u64,
+    worker: Worker,
+}
+
+impl Session {
+    pub fn new(
+        file: ShipFile,
+        ship_origin: String,
+        maneuver: Option<&Maneuver>,
+        wake: Arc<dyn Fn() + Send + Sync>,
+    ) -> Self {
+        let speed_kn = file.approach_speed_kn;
+        let mut session = Self {
+            ship_origin,
+            coefficients: catalogue(&file),
+            edited: file.clone(),
+            file,
+            condition: Condition::Csrs,
+            speed_kn,
+            editor: maneuver
+                .map(ManeuverEditor::from_maneuver)
+                .unwrap_or_default(),
+            current: None,
+            ghost: None,
+            problem: None,
+            revision: 0,
+            worker: Worker::new(wake),
+        };
+        session.resimulate_all();
+        session
+    }
+
+    /// The bundled tanker.
+    pub fn bundled_tanker() -> Result<ShipFile, String> {
+        parse_ship_file(crate::cli::TANKER_TOML, BUNDLED_TANKER).map_err(|e| e.to_string())
+    }
+
+    /// Loads another ship file; the runs restart from it.
+    pub fn open_ship(&mut self, path: &Path) -> Result<(), String> {
+        let file = load_ship_file(path).map_err(|e| e.to_string())?;
+        self.replace_ship(file, path.display().to_string());
+        Ok(())
+    }
+
+    pub fn replace_ship(&mut self, file: ShipFile, origin: String) {
+        self.coefficients = catalogue(&file);
+        self.speed_kn = file.approach_speed_kn;
+        self.edited = file.clone();
+        self.file = file;
+        self.ship_origin = origin;
+        self.resimulate_all();
+    }
+
+    fn setup(&self, ship: &Ship) -> Result<RunSetup, String> {
+        let mut setup = RunSetup::new(ship, self.condition, self.editor.maneuver()?);
+        setup.approach_speed_m_s = knots_to_m_s(self.speed_kn);
+        Ok(setup)
+    }
+
+    /// Re-runs the ghost and the edited ship (after a change of condition, speed,
+    /// maneuver or ship).
+    pub fn resimulate_all(&mut self) {
+        let ghost_ship = Ship::from_file(&self.file);
+        match self.setup(&ghost_ship) {
+            Ok(setup) => self.worker.request(RunRole::Ghost, ghost_ship, setup),
+            Err(e) => self.problem = Some(e),
+        }
+        self.resimulate_edited();
+    }
+
+    /// Re-runs the edited ship only (after a coefficient change).
+    pub fn resimulate_edited(&mut self) {
+        self.revision += 1;
+        if let Err(violations) = validate(&self.edited) {
+            self.problem = violations.first().map(|v| v.to_string());
+            return;
+        }
+        let ship = Ship::from_file(&self.edited);
+        match self.setup(&ship) {
+            Ok(setup) => {
+                self.problem = None;
+                self.worker.request(RunRole::Current, ship, setup);
+            }
+            Err(e) => self.problem = Some(e),
+        }
+    }
+
+    /// Sets one coefficient and re-simulates.
+    pub fn set_coefficient(&mut self, index: usize, value: f64) {
+        if let Some(c) = self.coefficients.get(index) {
+            c.set(&mut self.edited, value);
+            self.resimulate_edited();
+        }
+    }
+
+    pub fn reset_coefficient(&mut self, index: usize) {
+        if let Some(c) = self.coefficients.get(index) {
+            let value = c.get(&self.file);
+            c.set(&mut self.edited, value);
+            self.resimulate_edited();
+        }
+    }
+
+    pub fn reset_all(&mut self) {
+        self.edited = self.file.clone();
+        self.resimulate_edited();
+    }
+
+    pub fn is_modified(&self) -> bool {
+        self.edited != self.file
+    }
+
+    pub fn is_busy(&self) -> bool {
+        self.worker.is_busy()
+    }
+
+    /// Takes in finished runs; true if anything changed.
+    pub fn poll(&mut self) -> bool {
+        let results = self.worker.poll();
+        self.absorb(results)
+    }
+
+    /// Blocks until both runs are done (tests and screenshots).
+    pub fn wait(&mut self) -> bool {
+        let results = self.worker.wait(Duration::from_secs(60));
+        self.absorb(results)
+    }
+
+    fn absorb(&mut self, results: Vec<(RunRole, super::worker::RunResult)>) -> bool {
+        let changed = !results.is_empty();
+        for (role, result) in results {
+            match (role, result) {
+                (RunRole::Current, Ok(run)) => self.current = Some(run),
+                (RunRole::Ghost, Ok(run)) => self.ghost = Some(run),
+                (RunRole::Current, Err(e)) => {
+                    self.current = None;
+                    self.problem = Some(e);
+                }
+                (RunRole::Ghost, Err(e)) => {
+                    self.ghost = None;
+                    self.problem = Some(e);
+                }
+            }
+        }
+        if changed {
+            self.revision += 1;
+        }
+        changed
+    }
+
+    /// The ship files found in a `ships/` folder beside the working directory.
+    pub fn bundled_ship_paths() -> Vec<PathBuf> {
+        let mut paths: Vec<PathBuf> = std::fs::read_dir("ships")
+            .map(|entries| {
+                entries
+                    .filter_map(|e| e.ok().map(|e| e.path()))
+                    .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+                    .collect()
+            })
+            .unwrap_or_default();
+        paths.sort();
+        paths
+    }
+}

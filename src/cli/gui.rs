@@ -1,0 +1,33 @@
+//! `quadrant gui` (and `quadrant` with no arguments): the desktop app.
+
+use std::path::PathBuf;
+
+use super::{ManeuverArg, parse_maneuver};
+use crate::app::views::View;
+use crate::app::{GuiOptions, run as run_app};
+
+#[derive(Debug, Default, clap::Args)]
+pub struct GuiArgs {
+    /// Ship file (TOML); the bundled tanker if omitted.
+    #[arg(long, value_name = "FILE")]
+    ship: Option<PathBuf>,
+    /// The maneuver to start with (default zigzag:20/20).
+    #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
+    maneuver: Option<ManeuverArg>,
+    /// The view to open: trajectory, time, forces, crossflow, propulsion or characteristics.
+    #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
+    view: Option<View>,
+    /// Render the first frames, save the window as PNG and exit.
+    #[arg(long, value_name = "FILE")]
+    screenshot: Option<PathBuf>,
+}
+
+pub fn run(args: GuiArgs) -> Result<String, String> {
+    run_app(GuiOptions {
+        ship: args.ship,
+        maneuver: args.maneuver.map(|m| m.maneuver),
+        view: args.view,
+        screenshot: args.screenshot,
+    })?;
+    Ok(String::new())
+}

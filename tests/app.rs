@@ -1,0 +1,106 @@
+//! The app driven headlessly with egui_kittest on the CPU renderer (lavapipe): live
+//! re-simulation against the ghost, reset, export, and a snapshot of the main window.
+//! `UPDATE_SNAPSHOTS=1 cargo test --test app` re-blesses the window's golden image.
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use quadrant::app::views::View;
+use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
+use quadrant::characteristics::Characteristics;
+use quadrant::maneuver::Maneuver;
+
+fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
+    let options = GuiOptions {
+        maneuver: Some(Maneuver::parse(maneuver).unwrap()),
+        view: Some(view),
+        ..GuiOptions::default()
+    };
+    let app = QuadrantApp::from_options(&options).unwrap();
+    let mut harness = Harness::builder()
+        .with_size(eframe::egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(move |cc| app.attach(cc));
+    harness.state_mut().session.wait();
+    harness.run();
+    harness
+}
+
+fn tactical_diameter(run: Option<&quadrant::maneuver::ManeuverRun>) -> f64 {
+    let run = run.unwrap();
+    match Characteristics::of(run) {
+        Characteristics::Turning(t) => t.tactical_diameter_m.unwrap(),
+        other => panic!("not a turning circle: {other:?}"),
+    }
+}
+
+fn index_of(app: &QuadrantApp, key: &str) -> usize {
+    app.session
+        .coefficients
+        .iter()
+        .position(|c| c.key == key)
+        .unwrap()
+}
+
+#[test]
+fn a_coefficient_change_resimulates_while_the_ghost_stays() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let app = harness.state_mut();
+    let before = tactical_diameter(app.session.current.as_deref());
+    let ghost = tactical_diameter(app.session.ghost.as_deref());
+    assert!(
+        (before - ghost).abs() < 1e-9,
+        "unedited run equals the ghost"
+    );
+    // Halve the rudder's lift gain in the slipstream (k_LR): the turn widens a lot.
+    let k_lr = index_of(app, "rudder.k_LR");
+    let value = app.session.coefficients[k_lr].get(&app.session.edited);
+    app.session.set_coefficient(k_lr, 0.5 * value);
+    app.session.wait();
+    let after = tactical_diameter(app.session.current.as_deref());
+    assert!(
+        after > 1.2 * before,
+        "tactical diameter {before} -> {after}"
+    );
+    assert_eq!(tactical_diameter(app.session.ghost.as_deref()), ghost);
+    harness.run();
+    // Reset restores the file's value and the run.
+    harness.get_by_label("Reset all").click();
+    harness.run();
+    let app = harness.state_mut();
+    app.session.wait();
+    assert!(!app.session.is_modified());
+    assert!((tactical_diameter(app.session.current.as_deref()) - before).abs() < 1e-9);
+}
+
+#[test]
+fn exports_write_valid_files() {
+    let mut harness = harness("zigzag:20/20", View::Time);
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("time.png");
+    let svg = dir.path().join("time.svg");
+    let app = harness.state_mut();
+    app.export_view(&png, (800, 600), ExportFormat::Png)
+        .unwrap();
+    app.export_view(&svg, (800, 600), ExportFormat::Svg)
+        .unwrap();
+    let image = quadrant::plot::png_export::decode_png(&std::fs::read(&png).unwrap()).unwrap();
+    assert_eq!((image.width, image.height), (800, 600));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(roxmltree::Document::parse(&text).is_ok());
+    assert!(text.contains("file values"), "the ghost is in the legend");
+    // A failed write says why and leaves nothing behind.
+    let bad = dir.path().join("missing/dir/time.png");
+    let message = app
+        .export_view(&bad, (800, 600), ExportFormat::Png)
+        .unwrap_err();
+    assert!(message.contains("missing/dir"), "{message}");
+}
+
+#[test]
+fn main_window_snapshot() {
+    let mut harness = harness("zigzag:20/20", View::Trajectory);
+    harness.run();
+    // The status bar's frame time changes from run to run: allow a few hundred pixels.
+    let options = egui_kittest::SnapshotOptions::new().max_failed_pixels(1500);
+    harness.snapshot_options("app_main_window", &options);
+}
