@@ -150,9 +150,9 @@ impl QuadrantApp {
     }
 
     fn ship_controls(&mut self, ui: &mut egui::Ui) {
-        ui.strong("Ship");
+        let label = ui.strong("Ship");
         let mut chosen: Option<Option<PathBuf>> = None;
-        egui::ComboBox::from_id_salt("ship")
+        let _ = egui::ComboBox::from_id_salt("ship")
             .width(230.0)
             .selected_text(self.session.edited.name.clone())
             .show_ui(ui, |ui| {
@@ -171,7 +171,9 @@ impl QuadrantApp {
                         chosen = Some(Some(path));
                     }
                 }
-            });
+            })
+            .response
+            .labelled_by(label.id);
         if self.session.file.estimated {
             ui.colored_label(
                 egui::Color32::from_rgb(190, 100, 0),
@@ -219,8 +221,8 @@ impl QuadrantApp {
             self.session.editor.clone(),
         );
         egui::Grid::new("run").num_columns(2).show(ui, |ui| {
-            ui.label("Condition");
-            egui::ComboBox::from_id_salt("condition")
+            let condition_label = ui.label("Condition");
+            let _ = egui::ComboBox::from_id_salt("condition")
                 .selected_text(self.session.condition.name())
                 .show_ui(ui, |ui| {
                     for c in Condition::ALL {
@@ -237,7 +239,9 @@ impl QuadrantApp {
                                 }
                             });
                     }
-                });
+                })
+                .response
+                .labelled_by(condition_label.id);
             ui.end_row();
             ui.label("Approach speed");
             ui.add(
@@ -247,15 +251,17 @@ impl QuadrantApp {
                     .suffix(" kn"),
             );
             ui.end_row();
-            ui.label("Maneuver");
+            let maneuver_label = ui.label("Maneuver");
             let editor = &mut self.session.editor;
-            egui::ComboBox::from_id_salt("maneuver")
+            let _ = egui::ComboBox::from_id_salt("maneuver")
                 .selected_text(editor.kind.title())
                 .show_ui(ui, |ui| {
                     for kind in ManeuverKind::ALL {
                         ui.selectable_value(&mut editor.kind, kind, kind.title());
                     }
-                });
+                })
+                .response
+                .labelled_by(maneuver_label.id);
             ui.end_row();
             let angle =
                 |ui: &mut egui::Ui, value: &mut f64, range: std::ops::RangeInclusive<f64>| {
@@ -360,7 +366,8 @@ impl QuadrantApp {
         let unit = c.unit;
         let changed = ui
             .horizontal(|ui| {
-                ui.add_sized([70.0, 18.0], egui::Label::new(symbol).truncate())
+                let label = ui
+                    .add_sized([70.0, 18.0], egui::Label::new(symbol).truncate())
                     .on_hover_text(&tooltip);
                 let slider = egui::Slider::new(&mut value, min..=max)
                     .suffix(if unit == "-" {
@@ -369,7 +376,11 @@ impl QuadrantApp {
                         format!(" {unit}")
                     })
                     .clamping(egui::SliderClamping::Never);
-                let changed = ui.add(slider).on_hover_text(&tooltip).changed();
+                let changed = ui
+                    .add(slider)
+                    .labelled_by(label.id)
+                    .on_hover_text(&tooltip)
+                    .changed();
                 let modified = value != file_value;
                 let reset = ui
                     .add_enabled(modified, egui::Button::new("reset").small())
