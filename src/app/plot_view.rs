@@ -9,7 +9,7 @@ use eframe::egui_wgpu::RenderState;
 
 use super::plot_texture::PlotTexture;
 use crate::plot::figure::Figure;
-use crate::plot::layout::{Layout, PanelLayout, layout, layout_row};
+use crate::plot::layout::{Layout, PanelLayout, layout_row_scaled, layout_scaled};
 use crate::plot::tessellate::tessellate;
 
 /// Panned or zoomed ranges of one panel.
@@ -92,9 +92,10 @@ impl PlotView {
         let key = (revision, size, self.zoom_revision);
         if self.drawn != Some(key) || self.placed.is_none() {
             let zoomed = self.zoomed(figures);
+            // Text and lines at the display's scale, however small the panel.
             let placed = match zoomed.as_slice() {
-                [one] => layout(one, size[0], size[1]),
-                many => layout_row(many, size[0], size[1]),
+                [one] => layout_scaled(one, size[0], size[1], Some(scale)),
+                many => layout_row_scaled(many, size[0], size[1], Some(scale)),
             };
             if let Some(render_state) = render_state {
                 let texture = self

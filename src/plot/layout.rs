@@ -61,10 +61,11 @@ struct Metrics {
 }
 
 impl Metrics {
-    fn new(width: f64, height: f64) -> Self {
-        let scale = (width / REFERENCE_SIZE_PX[0])
-            .min(height / REFERENCE_SIZE_PX[1])
-            .max(0.05);
+    /// Sizes for a canvas: `scale` if given (on screen: the display's pixels per point),
+    /// else the canvas's size against the reference size (exports).
+    fn new(width: f64, height: f64, scale: Option<f64>) -> Self {
+        let fitted = (width / REFERENCE_SIZE_PX[0]).min(height / REFERENCE_SIZE_PX[1]);
+        let scale = scale.unwrap_or(fitted).max(0.05);
         Self {
             scale,
             title_px: 20.0 * scale,
@@ -79,6 +80,17 @@ fn text_width(text: &str, size_px: f64) -> f64 {
     font().map_or(0.55 * size_px * text.chars().count() as f64, |f| {
         f.text_width(text, size_px)
     })
+}
+
+/// `size_px`, or smaller if the text would be wider than `width_px` (a title over a
+/// narrow panel).
+fn fitting_size(text: &str, size_px: f64, width_px: f64) -> f64 {
+    let natural = text_width(text, size_px);
+    if natural > width_px && natural > 0.0 {
+        size_px * width_px / natural
+    } else {
+        size_px
+    }
 }
 
 fn text(
@@ -170,10 +182,16 @@ fn equalize(x: &mut [f64; 2], y: &mut [f64; 2], rect: &Rect) {
     widen(y, rect.height());
 }
 
-/// Lays out `figure` on a `width_px` x `height_px` canvas.
+/// Lays out `figure` on a `width_px` x `height_px` canvas, text and lines scaled with it.
 pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
+    layout_scaled(figure, width_px, height_px, None)
+}
+
+/// [`layout`] with a fixed size scale for text and lines (1 = the reference sizes), as
+/// a window needs: its text should not shrink with the panel.
+pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Option<f64>) -> Layout {
     let (width, height) = (f64::from(width_px.max(1)), f64::from(height_px.max(1)));
-    let m = Metrics::new(width, height);
+    let m = Metrics::new(width, height, scale);
     let s = m.scale;
     let mut items = Vec::new();
     let title_height = if figure.title.is_empty() {
@@ -185,7 +203,7 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
         &mut items,
         &figure.title,
         [0.5 * width, 1.4 * m.title_px],
-        m.title_px,
+        fitting_size(&figure.title, m.title_px, 0.96 * width),
         Anchor::Middle,
         0.0,
     );
@@ -277,13 +295,23 @@ pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
 /// Several figures side by side on one canvas, each in an equal share of the width
 /// (a run's trajectory beside its time histories).
 pub fn layout_row(figures: &[Figure], width_px: u32, height_px: u32) -> Layout {
+    layout_row_scaled(figures, width_px, height_px, None)
+}
+
+/// [`layout_row`] with a fixed size scale, as [`layout_scaled`].
+pub fn layout_row_scaled(
+    figures: &[Figure],
+    width_px: u32,
+    height_px: u32,
+    scale: Option<f64>,
+) -> Layout {
     let count = figures.len().max(1) as u32;
     let share = (width_px / count).max(1);
     let mut items = Vec::new();
     let mut panels = Vec::new();
     for (i, figure) in figures.iter().enumerate() {
         let offset = f64::from(share) * i as f64;
-        let part = layout(figure, share, height_px);
+        let part = layout_scaled(figure, share, height_px, scale);
         let shift = |p: &mut [f64; 2]| p[0] += offset;
         for mut item in part.scene.items {
             match &mut item {
@@ -484,7 +512,7 @@ fn draw_panel(
         items,
         &panel.title,
         [0.5 * (r.left + r.right), r.top - 0.6 * m.panel_title_px],
-        m.panel_title_px,
+        fitting_size(&panel.title, m.panel_title_px, r.width()),
         Anchor::Middle,
         0.0,
     );

@@ -1,0 +1,68 @@
+//! Frame time of the app while a slider is dragged, at 1280x800 on the wgpu renderer
+//! that egui_kittest creates (lavapipe on a machine without a GPU). Each frame moves
+//! the rudder's lift gain k_LR a little, as a drag does, runs the egui pass (figures
+//! rebuilt, laid out, tessellated and drawn into the plot texture) and renders the
+//! window. "with re-simulation" also waits for the new run of the 20/20 zigzag, so it
+//! is the time until the frame shows the changed run.
+//! Run: cargo bench --bench app_frame
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use egui_kittest::Harness;
+use quadrant::app::views::View;
+use quadrant::app::{GuiOptions, QuadrantApp};
+use quadrant::maneuver::Maneuver;
+
+fn harness(view: View) -> Harness<'static, QuadrantApp> {
+    let maneuver = Maneuver::parse("zigzag:20/20").unwrap_or_else(|e| panic!("{e}"));
+    let options = GuiOptions {
+        maneuver: Some(maneuver),
+        view: Some(view),
+        ..GuiOptions::default()
+    };
+    let app = QuadrantApp::from_options(&options).unwrap_or_else(|e| panic!("{e}"));
+    let mut harness = Harness::builder()
+        .with_size(eframe::egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(move |cc| app.attach(cc));
+    harness.state_mut().session.wait();
+    harness.run_steps(3);
+    harness
+}
+
+fn drag_frames(c: &mut Criterion) {
+    let mut group = c.benchmark_group("app frame while dragging k_LR, 1280x800");
+    group.sample_size(20);
+    for (name, view, wait) in [
+        ("trajectory", View::Trajectory, false),
+        ("trajectory with re-simulation", View::Trajectory, true),
+        ("time histories with re-simulation", View::Time, true),
+        ("hull forces", View::Forces, false),
+    ] {
+        let mut harness = harness(view);
+        let index = harness
+            .state()
+            .session
+            .coefficients
+            .iter()
+            .position(|c| c.key == "rudder.k_LR")
+            .unwrap_or(0);
+        let mut step = 0u32;
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                step += 1;
+                let value = 5.3 * (1.0 + 0.2 * f64::from(step % 10) / 10.0);
+                let app = harness.state_mut();
+                app.session.set_coefficient(index, value);
+                if wait {
+                    app.session.wait();
+                }
+                harness.step();
+                let _ = harness.render();
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(app_frame, drag_frames);
+criterion_main!(app_frame);
