@@ -131,6 +131,26 @@ fn stroke(
     });
 }
 
+/// Strokes the parts of a pixel-space polyline inside `rect` in `style` (scaled by `s`).
+fn stroke_clipped(
+    items: &mut Vec<Item>,
+    points: &[[f64; 2]],
+    rect: &Rect,
+    style: &LineStyle,
+    s: f64,
+) {
+    for piece in clip_polyline(points, rect) {
+        stroke(
+            items,
+            piece,
+            false,
+            style.color,
+            style.width * s,
+            style.dash,
+        );
+    }
+}
+
 /// The data bounds of a panel's content: ([xmin, xmax], [ymin, ymax]).
 fn data_bounds(panel: &Panel) -> ([f64; 2], [f64; 2]) {
     let mut x = [f64::INFINITY, f64::NEG_INFINITY];
@@ -374,16 +394,7 @@ fn draw_panel(
     for (level, style) in &panel.reference_lines {
         let a = placed.to_px([placed.x_range[0], *level]);
         let b = placed.to_px([placed.x_range[1], *level]);
-        for piece in clip_polyline(&[a, b], &r) {
-            stroke(
-                items,
-                piece,
-                false,
-                style.color,
-                style.width * s,
-                style.dash,
-            );
-        }
+        stroke_clipped(items, &[a, b], &r, style, s);
     }
     for shape in &panel.shapes {
         let px: Vec<[f64; 2]> = shape.points.iter().map(|p| placed.to_px(*p)).collect();
@@ -397,32 +408,13 @@ fn draw_panel(
         if let Some(outline) = &shape.outline {
             let mut closed = px.clone();
             closed.extend(px.first().copied());
-            for piece in clip_polyline(&closed, &r) {
-                stroke(
-                    items,
-                    piece,
-                    false,
-                    outline.color,
-                    outline.width * s,
-                    outline.dash,
-                );
-            }
+            stroke_clipped(items, &closed, &r, outline, s);
         }
     }
     for series in &panel.series {
         let px: Vec<[f64; 2]> = series.points.iter().map(|p| placed.to_px(*p)).collect();
         for run in simplify_runs(&px, SIMPLIFY_TOLERANCE_PX) {
-            for piece in clip_polyline(&run, &r) {
-                let style = series.style;
-                stroke(
-                    items,
-                    piece,
-                    false,
-                    style.color,
-                    style.width * s,
-                    style.dash,
-                );
-            }
+            stroke_clipped(items, &run, &r, &series.style, s);
         }
     }
     for arrow in &panel.arrows {
@@ -536,16 +528,7 @@ fn draw_arrow(
     let head = (10.0 * s).min(0.5 * length);
     let base = [b[0] - direction[0] * head, b[1] - direction[1] * head];
     let normal = [-direction[1] * 0.4 * head, direction[0] * 0.4 * head];
-    for piece in clip_polyline(&[a, base], &placed.rect) {
-        stroke(
-            items,
-            piece,
-            false,
-            style.color,
-            style.width * s,
-            style.dash,
-        );
-    }
+    stroke_clipped(items, &[a, base], &placed.rect, style, s);
     let head = vec![
         b,
         [base[0] + normal[0], base[1] + normal[1]],
