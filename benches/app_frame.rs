@@ -61,6 +61,31 @@ fn drag_frames(c: &mut Criterion) {
             })
         });
     }
+    // The parts: the egui pass alone after a change (UI, figures, layout, tessellation,
+    // plot texture submitted), and rendering plus reading back an unchanged window
+    // (what kittest adds and a real window does not: the readback).
+    let mut harness = harness(View::Trajectory);
+    let index = harness
+        .state()
+        .session
+        .coefficients
+        .iter()
+        .position(|c| c.key == "rudder.k_LR")
+        .unwrap_or(0);
+    let mut step = 0u32;
+    group.bench_function("trajectory, egui pass only", |b| {
+        b.iter(|| {
+            step += 1;
+            let value = 5.3 * (1.0 + 0.2 * f64::from(step % 10) / 10.0);
+            harness.state_mut().session.set_coefficient(index, value);
+            harness.step();
+        })
+    });
+    group.bench_function("unchanged window, render and readback only", |b| {
+        b.iter(|| {
+            let _ = harness.render();
+        })
+    });
     group.finish();
 }
 
