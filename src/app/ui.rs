@@ -26,6 +26,9 @@ use crate::validate::paper_values;
 /// Frames drawn before a screenshot, so layout and textures have settled.
 const SCREENSHOT_AFTER_FRAMES: u32 = 3;
 
+/// What a view's figures are built from: the session's revision, the view, the hull figure.
+type FiguresKey = (u64, View, HullFigure);
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ExportFormat {
     Png,
@@ -44,7 +47,9 @@ pub struct QuadrantApp {
     hull_figure: HullFigure,
     plots: HashMap<(View, HullFigure), PlotView>,
     render_state: Option<RenderState>,
-    figures: Option<((u64, View, HullFigure), Vec<Figure>)>,
+    /// The current view's figures and what they were built from (shared, not copied,
+    /// frame to frame).
+    figures: Option<(FiguresKey, Arc<Vec<Figure>>)>,
     png_size: (u32, u32),
     /// The last export's or file operation's outcome.
     pub message: Option<String>,
@@ -111,12 +116,12 @@ impl QuadrantApp {
     }
 
     /// The figures of the current view, rebuilt only when something they show changed.
-    pub fn current_figures(&mut self) -> Vec<Figure> {
+    pub fn current_figures(&mut self) -> Arc<Vec<Figure>> {
         let key = (self.session.revision, self.view, self.hull_figure);
         if let Some((cached, figures)) = &self.figures
             && *cached == key
         {
-            return figures.clone();
+            return Arc::clone(figures);
         }
         let file_ship = Ship::from_file(&self.session.file);
         let ship = if crate::ship::validate::validate(&self.session.edited).is_ok() {
@@ -134,7 +139,8 @@ impl QuadrantApp {
             self.session.current.as_deref(),
             self.session.ghost.as_deref(),
         );
-        self.figures = Some((key, built.clone()));
+        let built = Arc::new(built);
+        self.figures = Some((key, Arc::clone(&built)));
         built
     }
 
