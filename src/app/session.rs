@@ -186,7 +186,7 @@ impl Session {
 
     /// The bundled tanker.
     pub fn bundled_tanker() -> Result<ShipFile, String> {
-        parse_ship_file(crate::cli::TANKER_TOML, BUNDLED_TANKER).map_err(|e| e.to_string())
+        parse_ship_file(crate::ship::TANKER_TOML, BUNDLED_TANKER).map_err(|e| e.to_string())
     }
 
     /// Loads another ship file; the runs restart from it.

@@ -20,8 +20,7 @@ use crate::ship::Ship;
 use crate::ship::io::{load_ship_file, parse_ship_file};
 use crate::units::knots_to_m_s;
 
-/// The tanker's ship file, bundled so that the commands work from any directory.
-pub const TANKER_TOML: &str = include_str!("../../ships/tanker.toml");
+use crate::ship::TANKER_TOML;
 
 #[derive(Debug, Parser)]
 #[command(

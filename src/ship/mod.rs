@@ -17,6 +17,9 @@ use crate::model::rudder::Rudder;
 use crate::units::{GRAVITY_M_S2, WATER_DENSITY_KG_M3, knots_to_m_s};
 use file::ShipFile;
 
+/// The tanker's ship file, bundled so that the program works from any directory.
+pub const TANKER_TOML: &str = include_str!("../../ships/tanker.toml");
+
 /// Which resistance and wake apply: the model's (towing tank) or the ship's
 /// (extrapolated to full scale), Sect. 3.1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
