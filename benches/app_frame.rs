@@ -1,6 +1,6 @@
 //! Frame time of the app while a slider is dragged, at 1280x800 on the wgpu renderer
-//! that egui_kittest creates (lavapipe on a machine without a GPU). Each frame moves
-//! the rudder's lift gain k_LR a little, as a drag does, runs the egui pass (figures
+//! that egui_kittest creates (lavapipe on a machine without a GPU). The mouse button is
+//! held down, as in a drag, and each frame moves the rudder's lift gain k_LR a little, runs the egui pass (figures
 //! rebuilt, laid out, tessellated and drawn into the plot texture) and renders the
 //! window. "with re-simulation" also waits for the new run of the 20/20 zigzag, so it
 //! is the time until the frame shows the changed run.
@@ -26,6 +26,22 @@ fn harness(view: View) -> Harness<'static, QuadrantApp> {
         .build_eframe(move |cc| app.attach(cc));
     harness.state_mut().session.wait();
     harness.run_steps(3);
+    // Hold the button down on an empty spot of the side panel, as during a slider drag.
+    let at = eframe::egui::pos2(300.0, 790.0);
+    harness
+        .input_mut()
+        .events
+        .push(eframe::egui::Event::PointerMoved(at));
+    harness
+        .input_mut()
+        .events
+        .push(eframe::egui::Event::PointerButton {
+            pos: at,
+            button: eframe::egui::PointerButton::Primary,
+            pressed: true,
+            modifiers: eframe::egui::Modifiers::NONE,
+        });
+    harness.step();
     harness
 }
 

@@ -1,6 +1,8 @@
-//! Figures on screen: the plot engine's mesh drawn by [`PlotPipeline`] into a 4x MSAA
-//! texture on egui's own wgpu device, resolved and handed to egui as a native texture.
-//! This keeps the figure anti-aliased whatever egui's own multisampling is.
+//! Figures on screen: the plot engine's mesh drawn by [`PlotPipeline`] into a texture
+//! on egui's own wgpu device and handed to egui as a native texture. A settled figure
+//! is drawn with 4x MSAA (anti-aliased whatever egui's own multisampling is); while a
+//! mouse button is held (dragging a slider or the plot), frames are drawn with one
+//! sample, which a software rasterizer does several times faster.
 
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
@@ -12,6 +14,15 @@ use crate::plot::mesh::Mesh;
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 const SAMPLES: u32 = 4;
 
+/// How carefully to draw a frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quality {
+    /// One sample: for frames during an interaction.
+    Fast,
+    /// 4x MSAA: once the figure has settled.
+    Fine,
+}
+
 struct Targets {
     size: (u32, u32),
     msaa: wgpu::TextureView,
@@ -20,7 +31,9 @@ struct Targets {
 
 pub struct PlotTexture {
     pipeline: PlotPipeline,
+    fast_pipeline: PlotPipeline,
     mesh: Option<GpuMesh>,
+    fast_mesh: Option<GpuMesh>,
     targets: Option<Targets>,
     texture_id: Option<egui::TextureId>,
 }
@@ -53,7 +66,9 @@ impl PlotTexture {
     pub fn new(render_state: &RenderState) -> Self {
         Self {
             pipeline: PlotPipeline::new(&render_state.device, FORMAT, SAMPLES),
+            fast_pipeline: PlotPipeline::new(&render_state.device, FORMAT, 1),
             mesh: None,
+            fast_mesh: None,
             targets: None,
             texture_id: None,
         }
@@ -64,7 +79,12 @@ impl PlotTexture {
     }
 
     /// Draws `mesh` and returns the egui texture showing it.
-    pub fn draw(&mut self, render_state: &RenderState, mesh: &Mesh) -> Option<egui::TextureId> {
+    pub fn draw(
+        &mut self,
+        render_state: &RenderState,
+        mesh: &Mesh,
+        quality: Quality,
+    ) -> Option<egui::TextureId> {
         let (device, queue) = (&render_state.device, &render_state.queue);
         let size = (mesh.width_px.max(1), mesh.height_px.max(1));
         let max = device.limits().max_texture_dimension_2d;
@@ -89,11 +109,25 @@ impl PlotTexture {
                 ),
             });
         }
-        match &mut self.mesh {
+        // Each pipeline keeps its own buffers: their bind groups belong to its layout.
+        let (pipeline, slot) = match quality {
+            Quality::Fine => (&self.pipeline, &mut self.mesh),
+            Quality::Fast => (&self.fast_pipeline, &mut self.fast_mesh),
+        };
+        match slot {
             Some(gpu) => gpu.update(device, queue, mesh),
-            None => self.mesh = Some(self.pipeline.upload(device, mesh)),
+            None => *slot = Some(pipeline.upload(device, mesh)),
         }
         let targets = self.targets.as_ref()?;
+        // Fast frames draw straight into the texture egui shows; fine ones resolve into it.
+        let (view, resolve_target) = match quality {
+            Quality::Fine => (&targets.msaa, Some(&targets.resolve)),
+            Quality::Fast => (&targets.resolve, None),
+        };
+        let store = match quality {
+            Quality::Fine => wgpu::StoreOp::Discard,
+            Quality::Fast => wgpu::StoreOp::Store,
+        };
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("quadrant plot"),
         });
@@ -102,12 +136,12 @@ impl PlotTexture {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("quadrant plot"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.msaa,
+                    view,
                     depth_slice: None,
-                    resolve_target: Some(&targets.resolve),
+                    resolve_target,
                     ops: wgpu::Operations {
                         load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                        store: wgpu::StoreOp::Discard,
+                        store,
                     },
                 })],
                 depth_stencil_attachment: None,
@@ -115,8 +149,12 @@ impl PlotTexture {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if let Some(gpu) = &self.mesh {
-                self.pipeline.draw(&mut pass, gpu);
+            let (pipeline, gpu) = match quality {
+                Quality::Fine => (&self.pipeline, &self.mesh),
+                Quality::Fast => (&self.fast_pipeline, &self.fast_mesh),
+            };
+            if let Some(gpu) = gpu {
+                pipeline.draw(&mut pass, gpu);
             }
         }
         queue.submit([encoder.finish()]);

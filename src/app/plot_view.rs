@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
-use super::plot_texture::PlotTexture;
+use super::plot_texture::{PlotTexture, Quality};
 use crate::plot::figure::Figure;
 use crate::plot::layout::{Layout, PanelLayout, layout_row_scaled, layout_scaled};
 use crate::plot::tessellate::tessellate;
@@ -27,6 +27,8 @@ pub struct PlotView {
     /// What the texture shows: (revision, size, zoom state); redraw only when it changes.
     drawn: Option<(u64, [u32; 2], u64)>,
     zoom_revision: u64,
+    /// Whether the texture shows a fast frame that needs its fine one.
+    needs_fine: bool,
 }
 
 impl PlotView {
@@ -90,7 +92,16 @@ impl PlotView {
         self.handle_input(ui, &response, to_px);
 
         let key = (revision, size, self.zoom_revision);
-        if self.drawn != Some(key) || self.placed.is_none() {
+        let changed = self.drawn != Some(key) || self.placed.is_none();
+        // A held button is a drag (of a slider or of this plot): draw fast until release.
+        let interacting = ui.input(|i| i.pointer.any_down());
+        if changed || (self.needs_fine && !interacting) {
+            let quality = if interacting {
+                Quality::Fast
+            } else {
+                Quality::Fine
+            };
+            self.needs_fine = quality == Quality::Fast;
             let zoomed = self.zoomed(figures);
             // Text and lines at the display's scale, however small the panel.
             let placed = match zoomed.as_slice() {
@@ -101,7 +112,7 @@ impl PlotView {
                 let texture = self
                     .texture
                     .get_or_insert_with(|| PlotTexture::new(render_state));
-                texture.draw(render_state, &tessellate(&placed.scene));
+                texture.draw(render_state, &tessellate(&placed.scene), quality);
             }
             self.placed = Some(placed);
             self.drawn = Some(key);
