@@ -45,6 +45,17 @@ fn harness(view: View) -> Harness<'static, QuadrantApp> {
     harness
 }
 
+/// Where the rudder's lift gain k_LR sits in the coefficient panel.
+fn k_lr_index(harness: &Harness<'static, QuadrantApp>) -> usize {
+    harness
+        .state()
+        .session
+        .coefficients
+        .iter()
+        .position(|c| c.key == "rudder.k_LR")
+        .unwrap_or(0)
+}
+
 fn drag_frames(c: &mut Criterion) {
     let mut group = c.benchmark_group("app frame while dragging k_LR, 1280x800");
     group.sample_size(20);
@@ -55,13 +66,7 @@ fn drag_frames(c: &mut Criterion) {
         ("hull forces", View::Forces, false),
     ] {
         let mut harness = harness(view);
-        let index = harness
-            .state()
-            .session
-            .coefficients
-            .iter()
-            .position(|c| c.key == "rudder.k_LR")
-            .unwrap_or(0);
+        let index = k_lr_index(&harness);
         let mut step = 0u32;
         group.bench_function(name, |b| {
             b.iter(|| {
@@ -81,13 +86,7 @@ fn drag_frames(c: &mut Criterion) {
     // plot texture submitted), and rendering plus reading back an unchanged window
     // (what kittest adds and a real window does not: the readback).
     let mut harness = harness(View::Trajectory);
-    let index = harness
-        .state()
-        .session
-        .coefficients
-        .iter()
-        .position(|c| c.key == "rudder.k_LR")
-        .unwrap_or(0);
+    let index = k_lr_index(&harness);
     let mut step = 0u32;
     group.bench_function("trajectory, egui pass only", |b| {
         b.iter(|| {

@@ -51,6 +51,21 @@ pub struct Layout {
     pub panels: Vec<PanelLayout>,
 }
 
+impl Layout {
+    /// The figures' items on a white canvas of the given size.
+    fn on_white(width_px: u32, height_px: u32, items: Vec<Item>, panels: Vec<PanelLayout>) -> Self {
+        Self {
+            scene: Scene {
+                width_px: width_px.max(1),
+                height_px: height_px.max(1),
+                background: Color::WHITE,
+                items,
+            },
+            panels,
+        }
+    }
+}
+
 /// Sizes in pixels at the canvas's scale.
 struct Metrics {
     scale: f64,
@@ -301,15 +316,7 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         );
         panels.push(placed);
     }
-    Layout {
-        scene: Scene {
-            width_px: width_px.max(1),
-            height_px: height_px.max(1),
-            background: Color::WHITE,
-            items,
-        },
-        panels,
-    }
+    Layout::on_white(width_px, height_px, items, panels)
 }
 
 /// Several figures side by side on one canvas, each in an equal share of the width
@@ -348,15 +355,7 @@ pub fn layout_row_scaled(
             p
         }));
     }
-    Layout {
-        scene: Scene {
-            width_px: width_px.max(1),
-            height_px: height_px.max(1),
-            background: Color::WHITE,
-            items,
-        },
-        panels,
-    }
+    Layout::on_white(width_px, height_px, items, panels)
 }
 
 fn draw_panel(
