@@ -14,7 +14,7 @@ use crate::maneuver::zigzag::Zigzag;
 use crate::maneuver::{Maneuver, ManeuverRun, OrderSchedule, RunSetup};
 use crate::ship::Ship;
 use crate::ship::file::ShipFile;
-use crate::ship::io::{load_ship_file, parse_ship_file};
+use crate::ship::io::load_ship_file;
 use crate::ship::validate::validate;
 use crate::units::knots_to_m_s;
 
@@ -134,8 +134,7 @@ impl ManeuverEditor {
     }
 }
 
-/// The ship file bundled with the program.
-pub const BUNDLED_TANKER: &str = "ships/tanker.toml (bundled)";
+pub use crate::ship::io::BUNDLED_TANKER;
 
 pub struct Session {
     /// Where the ship came from (a path, or the bundled tanker).
@@ -186,7 +185,7 @@ impl Session {
 
     /// The bundled tanker.
     pub fn bundled_tanker() -> Result<ShipFile, String> {
-        parse_ship_file(crate::ship::TANKER_TOML, BUNDLED_TANKER).map_err(|e| e.to_string())
+        crate::ship::io::bundled_tanker().map_err(|e| e.to_string())
     }
 
     /// Loads another ship file; the runs restart from it.

@@ -17,10 +17,8 @@ use clap::{Parser, Subcommand};
 
 use crate::condition::Condition;
 use crate::ship::Ship;
-use crate::ship::io::{load_ship_file, parse_ship_file};
+use crate::ship::io::{bundled_tanker, load_ship_file};
 use crate::units::knots_to_m_s;
-
-use crate::ship::TANKER_TOML;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -100,7 +98,7 @@ fn parse_speed(text: &str) -> Result<f64, String> {
 fn load_ship(path: Option<&Path>) -> Result<Ship, String> {
     let file = match path {
         Some(path) => load_ship_file(path),
-        None => parse_ship_file(TANKER_TOML, "ships/tanker.toml (bundled)"),
+        None => bundled_tanker(),
     }
     .map_err(|e| e.to_string())?;
     Ok(Ship::from_file(&file))

@@ -126,3 +126,11 @@ pub fn save_ship_file(ship: &ShipFile, path: &Path) -> Result<(), ShipFileError>
 fn first_violation(ship: &ShipFile) -> Option<Violation> {
     validate(ship).err()?.into_iter().next()
 }
+
+/// How messages name the tanker file compiled into the program.
+pub const BUNDLED_TANKER: &str = "ships/tanker.toml (bundled)";
+
+/// The bundled tanker, so that the program works from any directory.
+pub fn bundled_tanker() -> Result<ShipFile, ShipFileError> {
+    parse_ship_file(crate::ship::TANKER_TOML, BUNDLED_TANKER)
+}
