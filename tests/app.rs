@@ -20,7 +20,11 @@ fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
     let mut harness = Harness::builder()
         .with_size(eframe::egui::vec2(1280.0, 800.0))
         .wgpu()
-        .build_eframe(move |cc| app.attach(cc));
+        .build_eframe(move |cc| {
+            app.with_window_samples(1)
+                .with_painted_backdrop()
+                .attach(cc)
+        });
     harness.state_mut().session.wait();
     harness.run();
     harness

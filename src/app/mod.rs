@@ -2,6 +2,7 @@
 //! live re-simulation against a ghost of the file's values, and exports through rfd.
 
 mod export;
+mod paint_callbacks;
 mod plot_texture;
 mod plot_view;
 pub mod session;
@@ -26,15 +27,40 @@ pub struct GuiOptions {
     pub screenshot: Option<PathBuf>,
 }
 
-/// Opens the window and runs until it closes.
-pub fn run(options: GuiOptions) -> Result<(), String> {
-    let native = eframe::NativeOptions {
+/// The window: 1280x800 on wgpu, one sample a pixel (egui anti-aliases its shapes by
+/// feathering, the plots are drawn with 4x MSAA into their own textures). egui's
+/// dithering is off: the interface has no gradients to band, and on a software
+/// rasterizer its per-pixel noise costs time.
+pub fn native_options() -> eframe::NativeOptions {
+    eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_title("Quadrant")
             .with_inner_size([1280.0, 800.0]),
         renderer: eframe::Renderer::Wgpu,
+        dithering: false,
+        multisampling: WINDOW_SAMPLES,
         ..Default::default()
-    };
+    }
+}
+
+/// Samples per pixel of the window.
+pub const WINDOW_SAMPLES: u16 = 1;
+
+/// How egui's renderer draws the window of [`native_options`] (for benchmarks that
+/// render the window offscreen the way the real one is drawn).
+pub fn renderer_options() -> eframe::egui_wgpu::RendererOptions {
+    let native = native_options();
+    eframe::egui_wgpu::RendererOptions {
+        msaa_samples: u32::from(native.multisampling),
+        depth_stencil_format: None,
+        dithering: native.dithering,
+        predictable_texture_filtering: false,
+    }
+}
+
+/// Opens the window and runs until it closes.
+pub fn run(options: GuiOptions) -> Result<(), String> {
+    let native = native_options();
     let app = QuadrantApp::from_options(&options)?;
     let screenshot_error = app.screenshot_error();
     eframe::run_native(

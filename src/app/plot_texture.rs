@@ -1,5 +1,6 @@
 //! Figures on screen: the plot engine's mesh drawn by [`PlotPipeline`] into a texture
-//! on egui's own wgpu device and handed to egui as a native texture. A settled figure
+//! on egui's own wgpu device, which a paint callback copies into the window
+//! ([`super::paint_callbacks`]). A settled figure
 //! is drawn with 4x MSAA (anti-aliased whatever egui's own multisampling is); while a
 //! mouse button is held (dragging a slider or the plot), frames are drawn with one
 //! sample, which a software rasterizer does several times faster.
@@ -8,6 +9,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 use eframe::wgpu;
 
+use super::paint_callbacks::{self, unique_key};
 use crate::plot::gpu::{GpuMesh, PlotPipeline};
 use crate::plot::mesh::Mesh;
 
@@ -35,7 +37,8 @@ pub struct PlotTexture {
     mesh: Option<GpuMesh>,
     fast_mesh: Option<GpuMesh>,
     targets: Option<Targets>,
-    texture_id: Option<egui::TextureId>,
+    /// Names the texture to the paint callback that shows it.
+    key: u64,
 }
 
 fn target(
@@ -70,26 +73,25 @@ impl PlotTexture {
             mesh: None,
             fast_mesh: None,
             targets: None,
-            texture_id: None,
+            key: unique_key(),
         }
     }
 
-    pub fn texture_id(&self) -> Option<egui::TextureId> {
-        self.texture_id
+    /// Shows the texture in `rect` (the size in pixels of the last mesh drawn).
+    pub fn paint(&self, painter: &egui::Painter, rect: egui::Rect) {
+        if self.targets.is_some() {
+            paint_callbacks::paint_texture(painter, rect, self.key);
+        }
     }
 
-    /// Draws `mesh` and returns the egui texture showing it.
-    pub fn draw(
-        &mut self,
-        render_state: &RenderState,
-        mesh: &Mesh,
-        quality: Quality,
-    ) -> Option<egui::TextureId> {
+    /// Draws `mesh` into the texture (none when it is larger than the device allows).
+    pub fn draw(&mut self, render_state: &RenderState, mesh: &Mesh, quality: Quality) {
         let (device, queue) = (&render_state.device, &render_state.queue);
         let size = (mesh.width_px.max(1), mesh.height_px.max(1));
         let max = device.limits().max_texture_dimension_2d;
         if size.0 > max || size.1 > max {
-            return None;
+            self.targets = None;
+            return;
         }
         let resized = self.targets.as_ref().is_none_or(|t| t.size != size);
         if resized {
@@ -118,7 +120,9 @@ impl PlotTexture {
             Some(gpu) => gpu.update(device, queue, mesh),
             None => *slot = Some(pipeline.upload(device, mesh)),
         }
-        let targets = self.targets.as_ref()?;
+        let Some(targets) = self.targets.as_ref() else {
+            return;
+        };
         // Fast frames draw straight into the texture egui shows; fine ones resolve into it.
         let (view, resolve_target) = match quality {
             Quality::Fine => (&targets.msaa, Some(&targets.resolve)),
@@ -158,25 +162,8 @@ impl PlotTexture {
             }
         }
         queue.submit([encoder.finish()]);
-        let mut renderer = render_state.renderer.write();
-        match self.texture_id {
-            Some(id) if resized => {
-                renderer.update_egui_texture_from_wgpu_texture(
-                    device,
-                    &targets.resolve,
-                    wgpu::FilterMode::Linear,
-                    id,
-                );
-            }
-            Some(_) => {}
-            None => {
-                self.texture_id = Some(renderer.register_native_texture(
-                    device,
-                    &targets.resolve,
-                    wgpu::FilterMode::Linear,
-                ));
-            }
+        if resized {
+            paint_callbacks::register_texture(render_state, self.key, &targets.resolve);
         }
-        self.texture_id
     }
 }

@@ -1,5 +1,5 @@
-//! One plot on screen: its figures laid out at the widget's pixel size, drawn by the
-//! GPU into a texture, with pan (drag), zoom (scroll), fit (double click) and a
+//! One plot on screen: its figures laid out at the widget's pixel size and drawn by the
+//! GPU into the window, with pan (drag), zoom (scroll), fit (double click) and a
 //! readout of the data under the pointer.
 
 use std::collections::HashMap;
@@ -68,7 +68,8 @@ impl PlotView {
         })
     }
 
-    /// Shows the figures in all the space `ui` has. `revision` changes when the figures do.
+    /// Shows the figures in all the space `ui` has. `revision` changes when the figures
+    /// do. Without a GPU (`render_state` none) it says so instead.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
@@ -95,7 +96,9 @@ impl PlotView {
         let changed = self.drawn != Some(key) || self.placed.is_none();
         // A held button is a drag (of a slider or of this plot): draw fast until release.
         let interacting = ui.input(|i| i.pointer.any_down());
-        if changed || (self.needs_fine && !interacting) {
+        if let Some(render_state) = render_state
+            && (changed || (self.needs_fine && !interacting))
+        {
             let quality = if interacting {
                 Quality::Fast
             } else {
@@ -108,26 +111,23 @@ impl PlotView {
                 [one] => layout_scaled(one, size[0], size[1], Some(scale)),
                 many => layout_row_scaled(many, size[0], size[1], Some(scale)),
             };
-            if let Some(render_state) = render_state {
-                let texture = self
-                    .texture
-                    .get_or_insert_with(|| PlotTexture::new(render_state));
-                texture.draw(render_state, &tessellate(&placed.scene), quality);
-            }
+            self.texture
+                .get_or_insert_with(|| PlotTexture::new(render_state))
+                .draw(render_state, &tessellate(&placed.scene), quality);
             self.placed = Some(placed);
             self.drawn = Some(key);
         }
-        if let Some(id) = self.texture.as_ref().and_then(PlotTexture::texture_id) {
-            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
-            ui.painter().image(id, rect, uv, egui::Color32::WHITE);
-        } else {
-            ui.painter().text(
-                rect.center(),
-                egui::Align2::CENTER_CENTER,
-                "no GPU renderer: plots need wgpu",
-                egui::FontId::proportional(16.0),
-                egui::Color32::DARK_RED,
-            );
+        match &self.texture {
+            Some(texture) if render_state.is_some() => texture.paint(ui.painter(), rect),
+            _ => {
+                ui.painter().text(
+                    rect.center(),
+                    egui::Align2::CENTER_CENTER,
+                    "no GPU renderer: plots need wgpu",
+                    egui::FontId::proportional(16.0),
+                    egui::Color32::DARK_RED,
+                );
+            }
         }
         if let Some(pointer) = response.hover_pos()
             && let Some((_, panel)) = self.panel_at(to_px(pointer))

@@ -11,6 +11,7 @@ use eframe::egui_wgpu::RenderState;
 
 use super::GuiOptions;
 use super::export;
+use super::paint_callbacks::{self, Backdrop};
 use super::plot_view::PlotView;
 use super::session::{BUNDLED_TANKER, ManeuverKind, Session};
 use super::views::{GHOST_LABEL, HullFigure, View, figures};
@@ -53,7 +54,19 @@ pub struct QuadrantApp {
     png_size: (u32, u32),
     /// The last export's or file operation's outcome.
     pub message: Option<String>,
-    frame_ms: f32,
+    /// The egui pass of the last frame (UI, figures, tessellation), in ms.
+    ui_ms: f32,
+    /// When the last frame began, and the mean time from one frame to the next while
+    /// frames follow each other (during a drag, say): the frame time as the user sees
+    /// it, painting and presenting included.
+    last_frame_start: Option<Instant>,
+    frame_interval_ms: Option<f32>,
+    /// Samples per pixel of the render pass egui draws the window in.
+    window_samples: u32,
+    /// Whether to paint the panels' background as a backdrop (for renderers that do
+    /// not clear the window to [`eframe::App::clear_color`]), and its mesh.
+    paint_backdrop: bool,
+    backdrop: Option<Backdrop>,
     screenshot: Option<Screenshot>,
     screenshot_error: Arc<Mutex<Option<String>>>,
     context: Arc<Mutex<Option<egui::Context>>>,
@@ -91,7 +104,12 @@ impl QuadrantApp {
             figures: None,
             png_size: export::PNG_SIZES[0],
             message: None,
-            frame_ms: 0.0,
+            ui_ms: 0.0,
+            last_frame_start: None,
+            frame_interval_ms: None,
+            window_samples: u32::from(super::WINDOW_SAMPLES),
+            paint_backdrop: false,
+            backdrop: None,
             screenshot: options.screenshot.clone().map(|path| Screenshot {
                 path,
                 frames: 0,
@@ -102,13 +120,47 @@ impl QuadrantApp {
         })
     }
 
+    /// For a window whose egui renderer draws with `samples` per pixel instead of the
+    /// app's own window's (a test harness's renderer, say).
+    pub fn with_window_samples(mut self, samples: u32) -> Self {
+        self.window_samples = samples;
+        self
+    }
+
+    /// For a renderer that clears the window to transparent rather than to the app's
+    /// clear colour (egui_kittest's): the panels' background is then painted.
+    pub fn with_painted_backdrop(mut self) -> Self {
+        self.paint_backdrop = true;
+        self
+    }
+
     /// Connects the app to its window (egui context and wgpu device).
     pub fn attach(mut self, cc: &eframe::CreationContext<'_>) -> Self {
         self.render_state = cc.wgpu_render_state.clone();
+        if let Some(render_state) = &self.render_state {
+            paint_callbacks::install(render_state, self.window_samples);
+        }
         if let Ok(mut guard) = self.context.lock() {
             *guard = Some(cc.egui_ctx.clone());
         }
+        cc.egui_ctx.all_styles_mut(|style| {
+            let widgets = &mut style.visuals.widgets;
+            for w in [
+                &mut widgets.noninteractive,
+                &mut widgets.inactive,
+                &mut widgets.hovered,
+                &mut widgets.active,
+                &mut widgets.open,
+            ] {
+                w.corner_radius = egui::CornerRadius::ZERO;
+            }
+        });
         self
+    }
+
+    /// The wgpu device and queue the window draws with, once attached.
+    pub fn render_state(&self) -> Option<&RenderState> {
+        self.render_state.as_ref()
     }
 
     pub fn screenshot_error(&self) -> Arc<Mutex<Option<String>>> {
@@ -387,11 +439,12 @@ impl QuadrantApp {
                     .labelled_by(label.id)
                     .on_hover_text(&tooltip)
                     .changed();
-                let modified = value != file_value;
-                let reset = ui
-                    .add_enabled(modified, egui::Button::new("reset").small())
-                    .on_hover_text("reset to the file's value")
-                    .clicked();
+                // Only a modified value offers its reset, which also marks it as changed.
+                let reset = value != file_value
+                    && ui
+                        .add(egui::Button::new("reset").small())
+                        .on_hover_text("reset to the file's value")
+                        .clicked();
                 (changed, reset)
             })
             .inner;
@@ -576,7 +629,10 @@ impl QuadrantApp {
                 .map_or(0.0, |r| r.history.duration_s());
             ui.label(format!("simulated {simulated:.1} s"));
             ui.separator();
-            ui.label(format!("frame {:.1} ms", self.frame_ms));
+            match self.frame_interval_ms {
+                Some(frame) => ui.label(format!("frame {frame:.1} ms (UI {:.1} ms)", self.ui_ms)),
+                None => ui.label(format!("UI {:.1} ms", self.ui_ms)),
+            };
             if self.session.is_busy() {
                 ui.separator();
                 ui.spinner();
@@ -591,6 +647,22 @@ impl QuadrantApp {
                 ui.label(message);
             }
         });
+    }
+
+    /// Averages the time between frames that follow each other closely; a pause (the
+    /// window idle, waiting for input) is not a frame time and is left out.
+    fn note_frame_interval(&mut self, now: Instant) {
+        const CONTINUOUS_S: f32 = 0.25;
+        if let Some(last) = self.last_frame_start.replace(now) {
+            let interval_s = now.duration_since(last).as_secs_f32();
+            if interval_s < CONTINUOUS_S {
+                let ms = interval_s * 1e3;
+                self.frame_interval_ms = Some(
+                    self.frame_interval_ms
+                        .map_or(ms, |mean| 0.9 * mean + 0.1 * ms),
+                );
+            }
+        }
     }
 
     fn take_screenshot_when_ready(&mut self, ctx: &egui::Context) {
@@ -636,15 +708,36 @@ fn save_dialog(what: &str, extension: &str, stem: &str) -> Option<PathBuf> {
 }
 
 impl eframe::App for QuadrantApp {
+    /// The panels' colour: the panels themselves are drawn without a fill.
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let started = Instant::now();
+        self.note_frame_interval(started);
         self.session.poll();
+        let ctx = ui.ctx().clone();
+        // The panels get no fill of their own: the window is cleared to their colour
+        // (`clear_color`), which costs a software rasterizer nothing, where egui's
+        // shader filling the window costs it tens of milliseconds.
+        let style = ui.style().clone();
+        if self.paint_backdrop && self.render_state.is_some() {
+            paint_callbacks::paint_backdrop(&ctx, style.visuals.panel_fill, &mut self.backdrop);
+        }
+        let side = egui::Frame::side_top_panel(&style).fill(egui::Color32::TRANSPARENT);
+        let central = egui::Frame::central_panel(&style).fill(egui::Color32::TRANSPARENT);
         egui::Panel::left("controls")
             .default_size(360.0)
+            .frame(side)
             .show(ui, |ui| self.side_panel(ui));
-        egui::Panel::top("tabs").show(ui, |ui| self.tabs(ui));
-        egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
-        egui::CentralPanel::default().show(ui, |ui| {
+        egui::Panel::top("tabs")
+            .frame(side)
+            .show(ui, |ui| self.tabs(ui));
+        egui::Panel::bottom("status")
+            .frame(side)
+            .show(ui, |ui| self.status_bar(ui));
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
             if self.view == View::Characteristics {
                 egui::ScrollArea::vertical().show(ui, |ui| self.characteristics(ui));
             } else {
@@ -655,9 +748,8 @@ impl eframe::App for QuadrantApp {
                     .show(ui, render_state.as_ref(), &figures, revision);
             }
         });
-        let ctx = ui.ctx().clone();
         self.take_screenshot_when_ready(&ctx);
         let _ = frame;
-        self.frame_ms = started.elapsed().as_secs_f32() * 1e3;
+        self.ui_ms = started.elapsed().as_secs_f32() * 1e3;
     }
 }

@@ -26,4 +26,49 @@ impl Mesh {
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+
+    /// A canvas covered by one rectangle (two triangles) of `background`: for drawing
+    /// where there is no clear to paint the background, as in a shared render pass.
+    pub fn filled(width_px: u32, height_px: u32, background: [f32; 4]) -> Self {
+        let (w, h) = (width_px as f32, height_px as f32);
+        let corner = |x, y| Vertex {
+            position_px: [x, y],
+            color: background,
+        };
+        Self {
+            width_px,
+            height_px,
+            background,
+            vertices: vec![
+                corner(0.0, 0.0),
+                corner(w, 0.0),
+                corner(w, h),
+                corner(0.0, h),
+            ],
+            indices: vec![0, 1, 2, 0, 2, 3],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_filled_canvas_is_two_triangles_covering_it() {
+        let grey = [0.2, 0.2, 0.2, 1.0];
+        let mesh = Mesh::filled(30, 20, grey);
+        assert_eq!(mesh.triangle_count(), 2);
+        let area: f32 = mesh
+            .indices
+            .chunks(3)
+            .map(|t| {
+                let [a, b, c] = [t[0], t[1], t[2]].map(|i| mesh.vertices[i as usize].position_px);
+                ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])).abs() / 2.0
+            })
+            .sum();
+        assert_eq!(area, 600.0);
+        assert!(mesh.vertices.iter().all(|v| v.color == grey));
+        assert_eq!(mesh.background, grey);
+    }
 }
