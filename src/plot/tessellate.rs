@@ -1,6 +1,9 @@
 //! Tessellation with lyon: strokes (with dashes split first), fills and glyph outlines
 //! of a [`Scene`] become one triangle [`Mesh`].
 
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
 use lyon::math::point;
 use lyon::path::Path;
 use lyon::tessellation::{
@@ -11,7 +14,7 @@ use lyon::tessellation::{
 use super::color::Color;
 use super::dash::{dash_lengths_px, split_dashes};
 use super::figure::Dash;
-use super::font::{PathOp, font};
+use super::font::{Font, PathOp, TextPlacement, font};
 use super::mesh::{Mesh, Vertex};
 use super::scene::{Item, Scene};
 
@@ -29,52 +32,115 @@ fn polyline_path(points: &[[f64; 2]], closed: bool) -> Option<Path> {
     Some(builder.build())
 }
 
-fn text_path(
-    text: &str,
-    size_px: f64,
-    position: [f64; 2],
-    anchor: super::scene::Anchor,
-    rotation_deg: f64,
-) -> Path {
+/// A glyph filled at one size, in pixels from its pen origin (unrotated).
+struct GlyphMesh {
+    positions: Vec<[f32; 2]>,
+    indices: Vec<u32>,
+}
+
+/// Glyphs already filled, by glyph and size: a figure's text is the same few
+/// characters at a few sizes (tick labels above all), so each is filled once.
+type GlyphCache = HashMap<(u16, u64), Arc<GlyphMesh>>;
+
+/// Enough for several fonts sizes of every glyph a figure uses; past it the cache
+/// starts again rather than grow without bound.
+const GLYPH_CACHE_MAX: usize = 4096;
+
+fn glyph_cache() -> &'static Mutex<GlyphCache> {
+    static CACHE: OnceLock<Mutex<GlyphCache>> = OnceLock::new();
+    CACHE.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+fn glyph_path(font: &Font, glyph: u16, size_px: f64) -> Path {
     let mut builder = Path::builder();
     let mut open = false;
     let p = |q: [f64; 2]| point(q[0] as f32, q[1] as f32);
-    if let Some(font) = font() {
-        font.outline(
-            text,
-            size_px,
-            position,
-            anchor,
-            rotation_deg,
-            &mut |op| match op {
-                PathOp::MoveTo(a) => {
-                    if open {
-                        builder.end(true);
-                    }
-                    builder.begin(p(a));
-                    open = true;
-                }
-                PathOp::LineTo(a) if open => {
-                    builder.line_to(p(a));
-                }
-                PathOp::QuadTo(c, a) if open => {
-                    builder.quadratic_bezier_to(p(c), p(a));
-                }
-                PathOp::CubicTo(c1, c2, a) if open => {
-                    builder.cubic_bezier_to(p(c1), p(c2), p(a));
-                }
-                PathOp::Close if open => {
-                    builder.end(true);
-                    open = false;
-                }
-                _ => {}
-            },
-        );
-    }
+    font.glyph_outline(glyph, size_px, &mut |op| match op {
+        PathOp::MoveTo(a) => {
+            if open {
+                builder.end(true);
+            }
+            builder.begin(p(a));
+            open = true;
+        }
+        PathOp::LineTo(a) if open => {
+            builder.line_to(p(a));
+        }
+        PathOp::QuadTo(c, a) if open => {
+            builder.quadratic_bezier_to(p(c), p(a));
+        }
+        PathOp::CubicTo(c1, c2, a) if open => {
+            builder.cubic_bezier_to(p(c1), p(c2), p(a));
+        }
+        PathOp::Close if open => {
+            builder.end(true);
+            open = false;
+        }
+        _ => {}
+    });
     if open {
         builder.end(true);
     }
     builder.build()
+}
+
+fn glyph_mesh(
+    font: &Font,
+    filler: &mut FillTessellator,
+    glyph: u16,
+    size_px: f64,
+) -> Arc<GlyphMesh> {
+    let key = (glyph, size_px.to_bits());
+    if let Ok(cache) = glyph_cache().lock()
+        && let Some(mesh) = cache.get(&key)
+    {
+        return Arc::clone(mesh);
+    }
+    let mut buffers: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
+    // TrueType outlines wind their holes the other way: non-zero fill.
+    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(FillRule::NonZero);
+    let mut sink = BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array());
+    let _ = filler.tessellate_path(&glyph_path(font, glyph, size_px), &options, &mut sink);
+    let mesh = Arc::new(GlyphMesh {
+        positions: buffers.vertices,
+        indices: buffers.indices,
+    });
+    if let Ok(mut cache) = glyph_cache().lock() {
+        if cache.len() >= GLYPH_CACHE_MAX {
+            cache.clear();
+        }
+        cache.insert(key, Arc::clone(&mesh));
+    }
+    mesh
+}
+
+/// Fills placed text from the glyph cache: each glyph's triangles, rotated and moved
+/// to its place.
+fn fill_text(
+    filler: &mut FillTessellator,
+    buffers: &mut VertexBuffers<Vertex, u32>,
+    font: &Font,
+    placement: &TextPlacement,
+    size_px: f64,
+    color: Color,
+) {
+    let rgba = color.to_f32();
+    for &(glyph, origin) in &placement.glyphs {
+        let mesh = glyph_mesh(font, filler, glyph, size_px);
+        let Ok(base) = u32::try_from(buffers.vertices.len()) else {
+            return;
+        };
+        buffers.vertices.extend(mesh.positions.iter().map(|p| {
+            let at = placement.map(origin, [f64::from(p[0]), f64::from(p[1])]);
+            Vertex {
+                position_px: [at[0] as f32, at[1] as f32],
+                color: rgba,
+            }
+        }));
+        buffers
+            .indices
+            .extend(mesh.indices.iter().map(|i| i.saturating_add(base)));
+    }
 }
 
 /// Tessellates every item of `scene` in order (later items draw on top).
@@ -137,9 +203,17 @@ pub fn tessellate(scene: &Scene) -> Mesh {
                 rotation_deg,
                 color,
             } => {
-                let path = text_path(text, *size_px, *position, *anchor, *rotation_deg);
-                // TrueType outlines wind their holes the other way: non-zero fill.
-                fill(&mut filler, &mut buffers, &path, *color, FillRule::NonZero);
+                if let Some(font) = font() {
+                    let placement = font.place(text, *size_px, *position, *anchor, *rotation_deg);
+                    fill_text(
+                        &mut filler,
+                        &mut buffers,
+                        font,
+                        &placement,
+                        *size_px,
+                        *color,
+                    );
+                }
             }
         }
     }
@@ -248,5 +322,34 @@ mod tests {
                 .iter()
                 .all(|v| v.color == [0.0, 0.0, 0.0, 1.0])
         );
+    }
+
+    #[test]
+    fn text_from_the_glyph_cache_keeps_its_ink_when_rotated_and_repeated() {
+        let label = |rotation_deg: f64, position: [f64; 2]| Item::Text {
+            text: "x0 (m) 1250".into(),
+            position,
+            size_px: 17.0,
+            anchor: Anchor::Middle,
+            rotation_deg,
+            color: Color::BLACK,
+        };
+        let first = tessellate(&scene(vec![label(0.0, [50.0, 50.0])]));
+        let again = tessellate(&scene(vec![label(0.0, [50.0, 50.0])]));
+        assert_eq!(first, again);
+        let turned = tessellate(&scene(vec![label(-90.0, [20.0, 60.0])]));
+        let (a, b) = (triangle_area(&first), triangle_area(&turned));
+        assert!(a > 20.0 && (a - b).abs() < 1e-3 * a, "{a} {b}");
+        // Turned a quarter counter-clockwise about its anchor, the text runs up the
+        // column x = 20 (its baseline there, its ink to the left of it).
+        let xs = turned.vertices.iter().map(|v| f64::from(v.position_px[0]));
+        let (min_x, max_x) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
+        assert!(min_x > 5.0 && max_x < 24.0, "{min_x} {max_x}");
+        // Two copies of the text make twice the triangles of one.
+        let twice = tessellate(&scene(vec![
+            label(0.0, [50.0, 30.0]),
+            label(0.0, [50.0, 70.0]),
+        ]));
+        assert_eq!(twice.triangle_count(), 2 * first.triangle_count());
     }
 }
