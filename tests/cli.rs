@@ -197,6 +197,38 @@ fn errors_are_one_line() {
         "duration",
     );
     assert_one_line_error(&["validate", "--reference", "/nonexistent"], "/nonexistent");
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "crashback:0",
+            "--speed-kn",
+            "0",
+        ],
+        "headway",
+    );
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--speed-kn", "nan"],
+        "0 to 60",
+    );
+    assert_one_line_error(
+        &["spp", "--condition", "csrs", "--frobnicate"],
+        "--frobnicate",
+    );
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "cprm",
+            "--maneuver",
+            "turning:-35",
+            "--csv",
+            "/nonexistent/dir/run.csv",
+        ],
+        "/nonexistent/dir/run.csv",
+    );
 }
 
 #[test]

@@ -105,6 +105,12 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
             ship.steering_gear.max_angle_rad.to_degrees()
         )));
     }
+    if matches!(setup.maneuver, Maneuver::Crashback(_)) && setup.approach_speed_m_s <= 0.0 {
+        return Err(ManeuverError::Invalid(
+            "a crashback stops a ship that has headway: give an approach speed above 0 kn"
+                .to_owned(),
+        ));
+    }
     let (mut simulator, approach) = start(ship, setup)?;
     match &setup.maneuver {
         Maneuver::Zigzag(z) => zigzag::run(&mut simulator, z, setup.duration_s)?,
