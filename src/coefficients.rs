@@ -3,9 +3,10 @@
 //! one-line meaning and a physically sensible slider range. Each entry reads and writes
 //! its value in a ship file, for the slider panel and for sensitivity sweeps.
 //!
-//! Left out: the non-numeric fields (`name`, `estimated`, `propeller.blades`,
-//! `rudder.in_slipstream`), the rudder table's angles `rudder.table.delta_e_deg` (moving
-//! one can break their order) and `rudder.table.C_LR0[0]` (no lift at 0 deg).
+//! Left out: the non-numeric fields (`name`, `estimated`, `propeller.count`,
+//! `propeller.rotation`, `propeller.blades`, `rudder.in_slipstream`), the rudder table's
+//! angles `rudder.table.delta_e_deg` (moving one can break their order) and
+//! `rudder.table.C_LR0[0]` (no lift at 0 deg).
 
 use crate::ship::file::ShipFile;
 
@@ -538,13 +539,13 @@ fn scalars() -> Vec<Spec> {
         // Table 1; Eqs. (7), (58)-(59).
         spec!(Turbine, turbine.P_rated_kW => "turbine.P_rated_kW",
             "P_rated", "kW", "Eqs. (58)-(59)", Scale(0.5, 1.5),
-            "Rated power; with the rated rate it fixes the rated torque, the unit of Q*."),
+            "Rated power of one shaft's turbine; with the rated rate it fixes the rated torque, the unit of Q*."),
         spec!(Turbine, turbine.n_rated_rpm => "turbine.n_rated_rpm",
             "n_rated", "rpm", "Eqs. (58)-(59)", Scale(0.5, 1.5),
             "Rated propeller rate, the unit of n*."),
         spec!(Turbine, turbine.I_EP_t_m2 => "turbine.I_EP_t_m2",
             "I_EP", "t m²", "Eq. (7)", Scale(0.5, 1.5),
-            "Polar moment of inertia of engine, shaft and propeller."),
+            "Polar moment of inertia of one shaft's engine, shaft and propeller."),
         spec!(Turbine, turbine.a => "turbine.a", "a", "-", "Eqs. (58)-(59)", Fixed(0.0, 0.5),
             "Relative steam rate at which the stalled turbine (n* = 0) gives no torque."),
         spec!(Turbine, turbine.b => "turbine.b", "b", "-", "Eqs. (58)-(59)", Fixed(0.0, 0.5),

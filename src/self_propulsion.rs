@@ -15,12 +15,17 @@ use crate::ship::Ship;
 pub struct SelfPropulsionPoint {
     pub speed_m_s: f64,
     pub shaft_rate_rps: f64,
+    /// Thrust and torque of one propeller (and shaft).
     pub thrust_n: f64,
     pub propeller_torque_n_m: f64,
     /// q* whose engine torque equals the propeller torque at this rate, Eq. (58).
     pub steam_fraction: f64,
-    /// Delivered power as a fraction of the rated power.
+    /// Delivered power as a fraction of the rated power, all shafts together.
     pub power_fraction: f64,
+    /// The power of all shafts as a fraction of one turbine's rated power: the paper's
+    /// count for the twin-screw container carrier ("30% rated power" at 28% steam,
+    /// Sect. 3.3). Equal to `power_fraction` for one shaft.
+    pub power_fraction_of_one_turbine: f64,
 }
 
 #[derive(Debug, Error, PartialEq)]
@@ -78,12 +83,16 @@ pub fn self_propulsion_point(
         .ok_or(SelfPropulsionError::NoSteam {
             rpm: crate::units::rps_to_rpm(shaft_rate_rps),
         })?;
+    let shaft_power_w = 2.0 * PI * shaft_rate_rps * state.torque_n_m;
     Ok(SelfPropulsionPoint {
         speed_m_s,
         shaft_rate_rps,
         thrust_n: state.thrust_n,
         propeller_torque_n_m: state.torque_n_m,
         steam_fraction,
-        power_fraction: 2.0 * PI * shaft_rate_rps * state.torque_n_m / ship.turbine.rated_power_w,
+        // Each shaft delivers 2 pi n Q against its own turbine's rating.
+        power_fraction: shaft_power_w / ship.turbine.rated_power_w,
+        power_fraction_of_one_turbine: f64::from(ship.propeller.count) * shaft_power_w
+            / ship.turbine.rated_power_w,
     })
 }

@@ -260,6 +260,34 @@ fn rejects_too_few_blades_and_negative_blades() {
 }
 
 #[test]
+fn rejects_an_unsupported_propeller_arrangement() {
+    // One propeller cannot turn outward; a pair must.
+    let text = mutated("rotation = \"right\"", "rotation = \"outward\"");
+    let m = rejection(&text, line_of(&text, "rotation ="), "propeller.rotation");
+    assert!(m.contains("\"right\" or \"left\""), "{m}");
+    let text = mutated("count = 1 ", "count = 2 ");
+    let m = rejection(&text, line_of(&text, "rotation ="), "propeller.rotation");
+    assert!(m.contains("\"outward\" or \"inward\""), "{m}");
+    let text = mutated("count = 1 ", "count = 3 ");
+    let m = rejection(&text, line_of(&text, "count ="), "propeller.count");
+    assert!(m.contains("expected 1") && m.contains("or 2"), "{m}");
+    let text = mutated("rotation = \"right\"", "rotation = \"clockwise\"");
+    rejection(&text, line_of(&text, "rotation ="), "rotation");
+}
+
+#[test]
+fn rejects_side_force_on_a_symmetric_pair() {
+    let text = mutated("count = 1 ", "count = 2 ").replacen(
+        "rotation = \"right\"",
+        "rotation = \"inward\"",
+        1,
+    );
+    // The tanker's single-screw Y_PT+ would be silently ignored on a pair.
+    let m = rejection(&text, line_of(&text, "Y_PT_plus ="), "propeller.Y_PT_plus");
+    assert!(m.contains("expected 0.0"), "{m}");
+}
+
+#[test]
 fn example_messages() {
     // Shown with --nocapture; documents the format.
     for (from, to) in [

@@ -27,6 +27,8 @@ struct SppReport {
     n_rpm: f64,
     steam_fraction: f64,
     power_fraction: f64,
+    power_fraction_of_one_turbine: f64,
+    propellers: u32,
     thrust_kn: f64,
     torque_knm: f64,
 }
@@ -41,6 +43,8 @@ pub fn run(args: SppArgs) -> Result<String, String> {
         n_rpm: rps_to_rpm(point.shaft_rate_rps),
         steam_fraction: point.steam_fraction,
         power_fraction: point.power_fraction,
+        power_fraction_of_one_turbine: point.power_fraction_of_one_turbine,
+        propellers: ship.propeller.count,
         thrust_kn: point.thrust_n * 1e-3,
         torque_knm: point.propeller_torque_n_m * 1e-3,
     };
@@ -64,7 +68,23 @@ pub fn run(args: SppArgs) -> Result<String, String> {
         "  power            {:8.3} of rated",
         report.power_fraction
     );
-    let _ = writeln!(out, "  thrust           {:8.1} kN", report.thrust_kn);
-    let _ = writeln!(out, "  torque           {:8.1} kN m", report.torque_knm);
+    if report.propellers > 1 {
+        let _ = writeln!(
+            out,
+            "                   {:8.3} of one turbine's rated power (the paper's count)",
+            report.power_fraction_of_one_turbine
+        );
+    }
+    let each = if report.propellers > 1 {
+        format!(" (each of {})", report.propellers)
+    } else {
+        String::new()
+    };
+    let _ = writeln!(out, "  thrust           {:8.1} kN{each}", report.thrust_kn);
+    let _ = writeln!(
+        out,
+        "  torque           {:8.1} kN m{each}",
+        report.torque_knm
+    );
     Ok(out)
 }

@@ -43,6 +43,12 @@ impl PropellerCurve {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Propeller {
+    /// Number of identical propellers, each on its own shaft. They share one inflow
+    /// u_p = (1 - w) u, so one shaft rate and one thrust describe them all.
+    pub count: u32,
+    /// A symmetric pair (turning outward or inward): the side forces of Eq. (46)
+    /// cancel, Y_P = N_P = 0 (Sect. 2.2.6).
+    pub symmetric_pair: bool,
     pub diameter_m: f64,
     /// C_T*(eps), Eq. (41).
     pub thrust_coefficient: PropellerCurve,
@@ -62,15 +68,19 @@ pub struct PropellerState {
     pub inflow_m_s: f64,
     /// eps of Eq. (40), in (-pi, pi].
     pub advance_angle_rad: f64,
+    /// Thrust T of one propeller, Eq. (41).
     pub thrust_n: f64,
+    /// Torque Q of one propeller, the load on its shaft in Eq. (7).
     pub torque_n_m: f64,
-    /// X_P, Y_P, N_P of Eqs. (45)-(46).
+    /// X_P, Y_P, N_P of Eqs. (45)-(46), summed over the propellers.
     pub force: Force3,
 }
 
 impl From<&PropellerFile> for Propeller {
     fn from(file: &PropellerFile) -> Self {
         Self {
+            count: file.count,
+            symmetric_pair: file.rotation.is_symmetric_pair(),
             diameter_m: file.D_m,
             thrust_coefficient: PropellerCurve::from_file(&file.CT, 1.0),
             torque_coefficient: PropellerCurve::from_file(&file.CQ_times_10, 10.0),
@@ -107,7 +117,10 @@ impl Propeller {
             * (inflow * inflow + blade_speed * blade_speed);
         let thrust = self.thrust_coefficient.value(eps) * dynamic;
         let torque = self.torque_coefficient.value(eps) * dynamic * self.diameter_m;
-        let (y_per_t, n_per_t_bis) = if thrust >= 0.0 {
+        let total_thrust = f64::from(self.count) * thrust;
+        let (y_per_t, n_per_t_bis) = if self.symmetric_pair {
+            (0.0, 0.0)
+        } else if thrust >= 0.0 {
             (
                 self.side_force_per_thrust_ahead,
                 self.yaw_moment_per_thrust_ahead_bis,
@@ -124,9 +137,9 @@ impl Propeller {
             thrust_n: thrust,
             torque_n_m: torque,
             force: Force3::new(
-                (1.0 - thrust_deduction) * thrust,
-                y_per_t * thrust,
-                n_per_t_bis * length_m * thrust,
+                (1.0 - thrust_deduction) * total_thrust,
+                y_per_t * total_thrust,
+                n_per_t_bis * length_m * total_thrust,
             ),
         }
     }
@@ -154,6 +167,8 @@ mod tests {
             sin_abs_sin: -0.824,
         };
         Propeller {
+            count: 1,
+            symmetric_pair: false,
             diameter_m: 7.91,
             thrust_coefficient: PropellerCurve::from_file(&ct, 1.0),
             torque_coefficient: PropellerCurve::from_file(&cq, 10.0),
@@ -207,5 +222,25 @@ mod tests {
         let rest = p.evaluate(0.0, 0.0, 0.37, 0.191, 290.0, 1025.0);
         assert_eq!(rest.thrust_n, 0.0);
         assert_eq!(rest.torque_n_m, 0.0);
+    }
+
+    #[test]
+    fn a_symmetric_pair_doubles_the_surge_force_and_cancels_the_side_force() {
+        let single = tanker();
+        let pair = Propeller {
+            count: 2,
+            symmetric_pair: true,
+            ..single
+        };
+        for n in [1.5, -1.0] {
+            let one = single.evaluate(5.0, n, 0.37, 0.191, 290.0, 1025.0);
+            let two = pair.evaluate(5.0, n, 0.37, 0.191, 290.0, 1025.0);
+            // Each propeller of the pair works as the single one does.
+            assert_eq!(two.thrust_n, one.thrust_n);
+            assert_eq!(two.torque_n_m, one.torque_n_m);
+            assert!((two.force.x_n - 2.0 * one.force.x_n).abs() < 1e-6);
+            assert!(one.force.y_n.abs() > 1e3);
+            assert_eq!((two.force.y_n, two.force.n_n_m), (0.0, 0.0));
+        }
     }
 }

@@ -97,15 +97,37 @@ pub struct WakeFile {
     pub t: f64,
 }
 
+/// Sense of rotation (Tables 1 and 2): one propeller turns right or left; a pair turns
+/// outward or inward, symmetrically, so that their side forces cancel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Rotation {
+    Right,
+    Left,
+    Outward,
+    Inward,
+}
+
+impl Rotation {
+    /// Whether this is the sense of a symmetric pair (Y_P = N_P = 0, Sect. 2.2.6).
+    pub fn is_symmetric_pair(self) -> bool {
+        matches!(self, Rotation::Outward | Rotation::Inward)
+    }
+}
+
+/// The propellers: all alike, each on its own shaft and turbine (Tables 1 and 2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
 pub struct PropellerFile {
+    /// Number of propellers (and shafts): 1, or 2 for a symmetric pair.
+    pub count: u32,
+    pub rotation: Rotation,
     pub D_m: f64,
     pub P_over_D: f64,
     pub AE_over_A0: f64,
     pub blades: u32,
-    /// Side force per thrust, Eq. (46), for T >= 0.
+    /// Side force per thrust, Eq. (46), for T >= 0; 0 for a symmetric pair.
     pub Y_PT_plus: f64,
     pub N_PT_plus_bis: f64,
     /// The same for T < 0.
@@ -166,7 +188,8 @@ pub struct SteeringGearFile {
     pub T_L_s: f64,
 }
 
-/// Turbine and shaft of Eqs. (7), (58)-(59).
+/// Turbine and shaft of Eqs. (7), (58)-(59), for one shaft: a ship with several
+/// propellers has one such turbine and shaft per propeller.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]

@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use crate::ship::file::{PropellerCurveFile, ShipFile};
+use crate::ship::file::{PropellerCurveFile, Rotation, ShipFile};
 use crate::toml_source::dotted_path;
 
 /// One broken rule, naming the field by its path in the ship file.
@@ -144,13 +144,26 @@ pub fn validate(ship: &ShipFile) -> Result<(), Vec<Violation>> {
             "expected an integer >= 2".to_owned(),
         );
     }
+    c.propeller_arrangement(p.count, p.rotation);
+    let pair = p.rotation.is_symmetric_pair();
     for (key, v) in [
         ("Y_PT_plus", p.Y_PT_plus),
         ("N_PT_plus_bis", p.N_PT_plus_bis),
         ("Y_PT_minus", p.Y_PT_minus),
         ("N_PT_minus_bis", p.N_PT_minus_bis),
     ] {
-        c.num(&["propeller", key], v, Range::Finite);
+        if pair && v != 0.0 {
+            // The model cancels a pair's side forces; a value here would be ignored.
+            c.push(
+                &["propeller", key],
+                None,
+                format!("{v:?}"),
+                format!("value {v:?} has no effect: a symmetric pair's side forces cancel"),
+                "expected 0.0 for rotation \"outward\" or \"inward\"".to_owned(),
+            );
+        } else {
+            c.num(&["propeller", key], v, Range::Finite);
+        }
     }
     c.curve("CT", &p.CT);
     c.curve("CQ_times_10", &p.CQ_times_10);
@@ -288,6 +301,41 @@ impl Checker {
             format!("value {v:?} is not a finite number")
         };
         self.push(keys, index, format!("{v:?}"), problem, range.expected());
+    }
+
+    /// One propeller turns right or left; two form a symmetric pair turning outward or
+    /// inward. Other arrangements would need side forces the model does not have.
+    fn propeller_arrangement(&mut self, count: u32, rotation: Rotation) {
+        let name = match rotation {
+            Rotation::Right => "right",
+            Rotation::Left => "left",
+            Rotation::Outward => "outward",
+            Rotation::Inward => "inward",
+        };
+        match count {
+            1 if rotation.is_symmetric_pair() => self.push(
+                &["propeller", "rotation"],
+                None,
+                format!("{name:?}"),
+                format!("a single propeller cannot turn {name}"),
+                "expected \"right\" or \"left\" for count = 1".to_owned(),
+            ),
+            2 if !rotation.is_symmetric_pair() => self.push(
+                &["propeller", "rotation"],
+                None,
+                format!("{name:?}"),
+                format!("a pair turning {name} is not symmetric"),
+                "expected \"outward\" or \"inward\" for count = 2".to_owned(),
+            ),
+            1 | 2 => {}
+            _ => self.push(
+                &["propeller", "count"],
+                None,
+                count.to_string(),
+                format!("value {count} is not a supported number of propellers"),
+                "expected 1 (single screw) or 2 (symmetric twin screw)".to_owned(),
+            ),
+        }
     }
 
     fn curve(&mut self, name: &'static str, curve: &PropellerCurveFile) {

@@ -55,6 +55,7 @@ pub fn run_of_states(ship: &Ship, states: &[ShipState]) -> ManeuverRun {
             propeller_torque_n_m: 0.0,
             steam_fraction: 0.0,
             power_fraction: 0.0,
+            power_fraction_of_one_turbine: 0.0,
         },
         history: History { samples },
     }
