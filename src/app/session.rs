@@ -134,7 +134,7 @@ impl ManeuverEditor {
     }
 }
 
-pub use crate::ship::io::BUNDLED_TANKER;
+pub use crate::ship::io::{BUNDLED_SHIPS, BUNDLED_TANKER};
 
 pub struct Session {
     /// Where the ship came from (a path, or the bundled tanker).
@@ -186,6 +186,14 @@ impl Session {
     /// The bundled tanker.
     pub fn bundled_tanker() -> Result<ShipFile, String> {
         crate::ship::io::bundled_tanker().map_err(|e| e.to_string())
+    }
+
+    /// The bundled ship of that name (one of [`BUNDLED_SHIPS`]).
+    pub fn bundled_ship(name: &str) -> Result<ShipFile, String> {
+        match crate::ship::io::bundled_ship(name) {
+            Some(file) => file.map_err(|e| e.to_string()),
+            None => Err(format!("no bundled ship is called `{name}`")),
+        }
     }
 
     /// Loads another ship file; the runs restart from it.

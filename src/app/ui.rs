@@ -12,7 +12,7 @@ use eframe::egui_wgpu::RenderState;
 use super::GuiOptions;
 use super::export;
 use super::plot_view::PlotView;
-use super::session::{BUNDLED_TANKER, ManeuverKind, Session};
+use super::session::{BUNDLED_SHIPS, BUNDLED_TANKER, ManeuverKind, Session};
 use super::views::{GHOST_LABEL, HullFigure, View, figures};
 use crate::characteristics::Characteristics;
 use crate::coefficients::Group;
@@ -157,16 +157,19 @@ impl QuadrantApp {
 
     fn ship_controls(&mut self, ui: &mut egui::Ui) {
         let label = ui.strong("Ship");
-        let mut chosen: Option<Option<PathBuf>> = None;
+        // Some(Err(name)): a bundled ship; Some(Ok(path)): a file.
+        let mut chosen: Option<Result<PathBuf, &'static str>> = None;
         let _ = egui::ComboBox::from_id_salt("ship")
             .width(230.0)
             .selected_text(self.session.edited.name.clone())
             .show_ui(ui, |ui| {
-                if ui
-                    .selectable_label(self.session.ship_origin == BUNDLED_TANKER, BUNDLED_TANKER)
-                    .clicked()
-                {
-                    chosen = Some(None);
+                for (name, _) in BUNDLED_SHIPS {
+                    if ui
+                        .selectable_label(self.session.ship_origin == name, name)
+                        .clicked()
+                    {
+                        chosen = Some(Err(name));
+                    }
                 }
                 for path in Session::bundled_ship_paths() {
                     let text = path.display().to_string();
@@ -174,7 +177,7 @@ impl QuadrantApp {
                         .selectable_label(self.session.ship_origin == text, &text)
                         .clicked()
                     {
-                        chosen = Some(Some(path));
+                        chosen = Some(Ok(path));
                     }
                 }
             })
@@ -192,7 +195,7 @@ impl QuadrantApp {
                     .add_filter("Ship file", &["toml"])
                     .pick_file()
             {
-                chosen = Some(Some(path));
+                chosen = Some(Ok(path));
             }
             if ui.button("Save as…").clicked()
                 && let Some(path) = rfd::FileDialog::new()
@@ -207,13 +210,13 @@ impl QuadrantApp {
             }
         });
         match chosen {
-            Some(Some(path)) => {
+            Some(Ok(path)) => {
                 if let Err(e) = self.session.open_ship(&path) {
                     self.message = Some(e);
                 }
             }
-            Some(None) => match Session::bundled_tanker() {
-                Ok(file) => self.session.replace_ship(file, BUNDLED_TANKER.into()),
+            Some(Err(name)) => match Session::bundled_ship(name) {
+                Ok(file) => self.session.replace_ship(file, name.into()),
                 Err(e) => self.message = Some(e),
             },
             None => {}

@@ -130,7 +130,25 @@ fn first_violation(ship: &ShipFile) -> Option<Violation> {
 /// How messages name the tanker file compiled into the program.
 pub const BUNDLED_TANKER: &str = "ships/tanker.toml (bundled)";
 
+/// How messages and the app's ship list name the bundled container carrier; its
+/// coefficients are estimated, and the name says so.
+pub const BUNDLED_CONTAINER: &str = "ships/container.toml (bundled, estimated)";
+
+/// The ship files compiled into the program, as (name, text).
+pub const BUNDLED_SHIPS: [(&str, &str); 2] = [
+    (BUNDLED_TANKER, crate::ship::TANKER_TOML),
+    (BUNDLED_CONTAINER, crate::ship::CONTAINER_TOML),
+];
+
 /// The bundled tanker, so that the program works from any directory.
 pub fn bundled_tanker() -> Result<ShipFile, ShipFileError> {
     parse_ship_file(crate::ship::TANKER_TOML, BUNDLED_TANKER)
+}
+
+/// The bundled ship of that name (one of [`BUNDLED_SHIPS`]), if there is one.
+pub fn bundled_ship(name: &str) -> Option<Result<ShipFile, ShipFileError>> {
+    BUNDLED_SHIPS
+        .iter()
+        .find(|(bundled, _)| *bundled == name)
+        .map(|(bundled, text)| parse_ship_file(text, bundled))
 }

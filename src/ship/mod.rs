@@ -20,6 +20,9 @@ use file::ShipFile;
 /// The tanker's ship file, bundled so that the program works from any directory.
 pub const TANKER_TOML: &str = include_str!("../../ships/tanker.toml");
 
+/// The container carrier's ship file (estimated coefficients, docs/container.md).
+pub const CONTAINER_TOML: &str = include_str!("../../ships/container.toml");
+
 /// Which resistance and wake apply: the model's (towing tank) or the ship's
 /// (extrapolated to full scale), Sect. 3.1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
