@@ -19,6 +19,7 @@ pub mod model;
 pub mod plot;
 pub mod roots;
 pub mod self_propulsion;
+pub mod sensitivity;
 pub mod ship;
 pub mod simulation;
 pub mod toml_source;
