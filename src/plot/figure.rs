@@ -85,6 +85,9 @@ pub struct Axis {
     pub range: Option<[f64; 2]>,
     /// Fixed tick spacing (30 deg on the paper's angle axes); None picks a round step.
     pub tick_step: Option<f64>,
+    /// Named positions (a bar chart's categories): when not empty, the axis is ticked
+    /// and labelled at these values with these texts instead of numbers.
+    pub categories: Vec<(f64, String)>,
 }
 
 impl Axis {
@@ -93,6 +96,7 @@ impl Axis {
             label: label.into(),
             range: None,
             tick_step: None,
+            categories: Vec::new(),
         }
     }
 
@@ -101,6 +105,7 @@ impl Axis {
             label: label.into(),
             range: Some([from, to]),
             tick_step: None,
+            categories: Vec::new(),
         }
     }
 

@@ -283,8 +283,15 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         };
         let cell_left = column as f64 * cell_width;
         let cell_top = title_height + row as f64 * cell_height;
+        // Room for the y tick labels: numbers, or the widest category name.
+        let y_labels_width = panel
+            .y
+            .categories
+            .iter()
+            .map(|(_, name)| text_width(name, m.tick_px) + 1.0 * m.tick_px)
+            .fold(6.5 * m.tick_px, f64::max);
         let rect = Rect {
-            left: cell_left + 6.5 * m.tick_px + 1.6 * m.label_px,
+            left: cell_left + y_labels_width + 1.6 * m.label_px,
             top: cell_top + top_margin,
             right: cell_left + cell_width - 18.0 * s,
             bottom: cell_top + cell_height - bottom_margin,
@@ -374,7 +381,26 @@ fn draw_panel(
             None => ticks(range[0], range[1], target),
         };
     let x_ticks = axis_ticks(&panel.x, placed.x_range, targets.0);
-    let y_ticks = axis_ticks(&panel.y, placed.y_range, targets.1);
+    let y_ticks = if panel.y.categories.is_empty() {
+        axis_ticks(&panel.y, placed.y_range, targets.1)
+    } else {
+        let values = panel.y.categories.iter().map(|(v, _)| *v).collect();
+        Ticks {
+            values,
+            step: 1.0,
+            decimals: 0,
+        }
+    };
+    // The y tick labels: the categories' names, or the tick values.
+    let y_labels: Vec<(f64, String)> = if panel.y.categories.is_empty() {
+        y_ticks
+            .values
+            .iter()
+            .map(|&v| (v, format_tick(v, y_ticks.decimals)))
+            .collect()
+    } else {
+        panel.y.categories.clone()
+    };
     let grid = |items: &mut Vec<Item>, ticks: &Ticks, vertical: bool| {
         for &v in &ticks.values {
             let (a, b) = if vertical {
@@ -455,8 +481,8 @@ fn draw_panel(
         }
     }
     let mut widest = 0.0f64;
-    for &v in &y_ticks.values {
-        let y = placed.to_px([0.0, v])[1];
+    for (v, label) in &y_labels {
+        let y = placed.to_px([0.0, *v])[1];
         stroke(
             items,
             vec![[r.left, y], [r.left + tick_length, y]],
@@ -465,11 +491,10 @@ fn draw_panel(
             1.2 * s,
             Dash::Solid,
         );
-        let label = format_tick(v, y_ticks.decimals);
-        widest = widest.max(text_width(&label, m.tick_px));
+        widest = widest.max(text_width(label, m.tick_px));
         text(
             items,
-            &label,
+            label,
             [r.left - 0.5 * m.tick_px, y + 0.35 * m.tick_px],
             m.tick_px,
             Anchor::End,

@@ -1,12 +1,14 @@
 //! The paper's figures, built from a ship's current coefficients and from runs:
 //! the force breakdowns of Figs. 5-10 (from [`crate::force_curves`]), trajectories
-//! as in Figs. 14, 16, 20, 22 and time histories as in Figs. 11, 13, 15.
+//! as in Figs. 14, 16, 20, 22 and time histories as in Figs. 11, 13, 15; and the
+//! tornado chart of a coefficient sensitivity sweep.
 
 pub mod cross_flow;
 pub mod hull_forces;
 pub mod propulsion;
 pub mod style;
 pub mod timeseries;
+pub mod tornado;
 pub mod trajectory;
 
 use std::fmt;
