@@ -1,4 +1,4 @@
-//! The command line: `quadrant validate`, `spp` and `run`. Every error is one line on
+//! The command line: `quadrant validate`, `spp`, `run`, `sensitivity` and `plot`. Every error is one line on
 //! stderr and a non-zero exit status.
 
 #[cfg(feature = "app")]
@@ -6,6 +6,7 @@ mod gui;
 #[cfg(feature = "plot")]
 mod plot;
 mod run;
+mod sensitivity;
 mod spp;
 mod validate;
 
@@ -17,6 +18,7 @@ use clap::{Parser, Subcommand};
 
 use crate::condition::Condition;
 use crate::ship::Ship;
+use crate::ship::file::ShipFile;
 use crate::ship::io::{bundled_tanker, load_ship_file};
 use crate::units::knots_to_m_s;
 
@@ -40,6 +42,9 @@ enum Command {
     Spp(spp::SppArgs),
     /// Simulate one maneuver and print its characteristics.
     Run(run::RunArgs),
+    /// Perturb every coefficient by -p % and +p % and rank their effect on one
+    /// characteristic of a maneuver (CSV and a tornado chart).
+    Sensitivity(sensitivity::SensitivityArgs),
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
@@ -62,6 +67,15 @@ struct ShipArgs {
 impl ShipArgs {
     fn load(&self) -> Result<Ship, String> {
         load_ship(self.ship.as_deref())
+    }
+
+    /// The ship file, with `--speed-kn` (if given) as its approach speed.
+    fn load_file(&self) -> Result<ShipFile, String> {
+        let mut file = load_ship_file_or_tanker(self.ship.as_deref())?;
+        if let Some(speed_kn) = self.speed_kn {
+            file.approach_speed_kn = speed_kn;
+        }
+        Ok(file)
     }
 
     fn approach_speed_m_s(&self, ship: &Ship) -> f64 {
@@ -96,12 +110,16 @@ fn parse_speed(text: &str) -> Result<f64, String> {
 
 /// Loads a ship file, or the bundled tanker.
 fn load_ship(path: Option<&Path>) -> Result<Ship, String> {
-    let file = match path {
+    Ok(Ship::from_file(&load_ship_file_or_tanker(path)?))
+}
+
+/// The ship file at `path`, or the bundled tanker's.
+fn load_ship_file_or_tanker(path: Option<&Path>) -> Result<ShipFile, String> {
+    match path {
         Some(path) => load_ship_file(path),
         None => bundled_tanker(),
     }
-    .map_err(|e| e.to_string())?;
-    Ok(Ship::from_file(&file))
+    .map_err(|e| e.to_string())
 }
 
 /// Pretty JSON with a final newline.
@@ -146,7 +164,7 @@ pub fn main() -> ExitCode {
     #[cfg(not(feature = "app"))]
     let Some(command) = cli.command else {
         eprintln!(
-            "error: give a command (validate, spp, run); this build has no desktop app (see --help)"
+            "error: give a command (validate, spp, run, sensitivity); this build has no desktop app (see --help)"
         );
         return ExitCode::from(2);
     };
@@ -154,6 +172,7 @@ pub fn main() -> ExitCode {
         Command::Validate(args) => validate::run(args),
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
+        Command::Sensitivity(args) => sensitivity::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
         #[cfg(feature = "app")]
