@@ -117,3 +117,40 @@ fn main_window_snapshot() {
     let options = egui_kittest::SnapshotOptions::new().max_failed_pixels(1500);
     harness.snapshot_options("app_main_window", &options);
 }
+
+#[test]
+fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
+    let mut harness = harness("turning:-35", View::Sensitivity);
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(3);
+    let sweep = harness.state().sensitivity.sweep.clone().unwrap();
+    assert_eq!(sweep.characteristic, "tactical_diameter_m");
+    let rank = |key: &str| sweep.rows.iter().position(|r| r.key == key).unwrap();
+    assert!(
+        rank("rudder.k_LR") < rank("ideal_fluid.X_vv_bis"),
+        "k_LR {} X_vv {}",
+        rank("rudder.k_LR"),
+        rank("ideal_fluid.X_vv_bis")
+    );
+    assert_eq!(harness.state_mut().current_figures().len(), 1);
+    // A click on the top bar selects its coefficient in the panel.
+    let top = sweep.rows[0].key.clone();
+    let at = harness.state().sensitivity.bar_position(0).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.event(eframe::egui::Event::PointerButton {
+        pos: at,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: eframe::egui::Modifiers::NONE,
+    });
+    harness.run_steps(3);
+    assert_eq!(
+        harness.state().selected_coefficient.as_deref(),
+        Some(top.as_str())
+    );
+}

@@ -5,6 +5,7 @@ mod export;
 mod paint_callbacks;
 mod plot_texture;
 mod plot_view;
+pub mod sensitivity_view;
 pub mod session;
 mod ui;
 pub mod views;

@@ -29,6 +29,8 @@ pub struct PlotView {
     zoom_revision: u64,
     /// Whether the texture shows a fast frame that needs its fine one.
     needs_fine: bool,
+    /// Where the plot was last shown, in points, and the pixels per point then.
+    shown_at: Option<(egui::Rect, f64)>,
 }
 
 impl PlotView {
@@ -57,6 +59,13 @@ impl PlotView {
             .collect()
     }
 
+    /// Where data point `data` of panel `panel` was last shown on screen.
+    pub fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        let (rect, scale) = self.shown_at?;
+        let [x, y] = self.placed.as_ref()?.panels.get(panel)?.to_px(data);
+        Some(rect.min + egui::vec2((x / scale) as f32, (y / scale) as f32))
+    }
+
     fn panel_at(&self, pointer_px: [f64; 2]) -> Option<(usize, PanelLayout)> {
         let placed = self.placed.as_ref()?;
         placed.panels.iter().copied().enumerate().find(|(_, p)| {
@@ -69,17 +78,19 @@ impl PlotView {
     }
 
     /// Shows the figures in all the space `ui` has. `revision` changes when the figures
-    /// do. Without a GPU (`render_state` none) it says so instead.
+    /// do. Without a GPU (`render_state` none) it says so instead. Returns the data
+    /// point of a click, in the axes of the panel clicked.
     pub fn show(
         &mut self,
         ui: &mut egui::Ui,
         render_state: Option<&RenderState>,
         figures: &[Figure],
         revision: u64,
-    ) {
+    ) -> Option<[f64; 2]> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let scale = f64::from(ui.ctx().pixels_per_point());
+        self.shown_at = Some((rect, scale));
         let size = [
             (f64::from(rect.width()) * scale).round().max(1.0) as u32,
             (f64::from(rect.height()) * scale).round().max(1.0) as u32,
@@ -146,6 +157,11 @@ impl PlotView {
             );
             painter.galley(at, galley, egui::Color32::BLACK);
         }
+        let pointer = response
+            .interact_pointer_pos()
+            .filter(|_| response.clicked())?;
+        let (_, panel) = self.panel_at(to_px(pointer))?;
+        Some(panel.to_data(to_px(pointer)))
     }
 
     fn handle_input(

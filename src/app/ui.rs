@@ -13,6 +13,7 @@ use super::GuiOptions;
 use super::export;
 use super::paint_callbacks::{self, Backdrop};
 use super::plot_view::PlotView;
+use super::sensitivity_view::SensitivityExplorer;
 use super::session::{BUNDLED_SHIPS, BUNDLED_TANKER, ManeuverKind, Session};
 use super::views::{GHOST_LABEL, HullFigure, View, figures};
 use crate::characteristics::Characteristics;
@@ -45,6 +46,11 @@ struct Screenshot {
 pub struct QuadrantApp {
     pub session: Session,
     pub view: View,
+    pub sensitivity: SensitivityExplorer,
+    /// The coefficient picked from the tornado chart, shown open and marked in the
+    /// panel; `scroll_to_selected` brings it into view once.
+    pub selected_coefficient: Option<String>,
+    scroll_to_selected: bool,
     hull_figure: HullFigure,
     plots: HashMap<(View, HullFigure), PlotView>,
     render_state: Option<RenderState>,
@@ -98,6 +104,9 @@ impl QuadrantApp {
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
+            sensitivity: SensitivityExplorer::default(),
+            selected_coefficient: None,
+            scroll_to_selected: false,
             hull_figure: HullFigure::Drift,
             plots: HashMap::new(),
             render_state: None,
@@ -169,6 +178,9 @@ impl QuadrantApp {
 
     /// The figures of the current view, rebuilt only when something they show changed.
     pub fn current_figures(&mut self) -> Arc<Vec<Figure>> {
+        if self.view == View::Sensitivity {
+            return self.sensitivity.figures();
+        }
         let key = (self.session.revision, self.view, self.hull_figure);
         if let Some((cached, figures)) = &self.figures
             && *cached == key
@@ -398,11 +410,17 @@ impl QuadrantApp {
                 if indices.is_empty() {
                     continue;
                 }
+                let holds_selected = self.scroll_to_selected
+                    && indices.iter().any(|&i| {
+                        Some(&self.session.coefficients[i].key)
+                            == self.selected_coefficient.as_ref()
+                    });
                 egui::CollapsingHeader::new(group.title())
                     .default_open(matches!(
                         group,
                         Group::HullLifting | Group::RudderInteraction
                     ))
+                    .open(holds_selected.then_some(true))
                     .show(ui, |ui| {
                         for i in indices {
                             ui.push_id(i, |ui| self.coefficient_row(ui, i));
@@ -425,11 +443,27 @@ impl QuadrantApp {
         );
         let symbol = c.symbol.clone();
         let unit = c.unit;
+        let selected = self.selected_coefficient.as_ref() == Some(&c.key);
+        let scroll = selected && self.scroll_to_selected;
+        if scroll {
+            self.scroll_to_selected = false;
+        }
         let changed = ui
             .horizontal(|ui| {
+                let text = if selected {
+                    egui::RichText::new(symbol)
+                        .strong()
+                        .color(ui.visuals().selection.stroke.color)
+                        .background_color(ui.visuals().selection.bg_fill)
+                } else {
+                    egui::RichText::new(symbol)
+                };
                 let label = ui
-                    .add_sized([70.0, 18.0], egui::Label::new(symbol).truncate())
+                    .add_sized([70.0, 18.0], egui::Label::new(text).truncate())
                     .on_hover_text(&tooltip);
+                if selected && scroll {
+                    label.scroll_to_me(Some(egui::Align::Center));
+                }
                 let slider = egui::Slider::new(&mut value, min..=max)
                     .suffix(if unit == "-" {
                         String::new()
@@ -480,7 +514,11 @@ impl QuadrantApp {
                     .on_hover_text("fit to data (or double-click the plot)")
                     .clicked()
             {
-                self.plot_view().fit();
+                if self.view == View::Sensitivity {
+                    self.sensitivity.fit();
+                } else {
+                    self.plot_view().fit();
+                }
             }
             ui.menu_button("Export", |ui| self.export_menu(ui));
         });
@@ -652,6 +690,30 @@ impl QuadrantApp {
         });
     }
 
+    /// Shows the coefficient `key` in the panel: its group opened, the row marked and
+    /// scrolled into view.
+    pub fn select_coefficient(&mut self, key: String) {
+        self.selected_coefficient = Some(key);
+        self.scroll_to_selected = true;
+    }
+
+    /// Blocks until a running sensitivity sweep has finished (for tests and
+    /// screenshots).
+    pub fn wait_for_sweep(&mut self) {
+        let context = self.sweep_context();
+        self.sensitivity.wait(&context);
+    }
+
+    /// Names the ship, condition and maneuver of a sweep, for its chart's title.
+    fn sweep_context(&self) -> String {
+        format!(
+            "{}, {}, {}",
+            self.session.file.name,
+            self.session.condition.name(),
+            self.session.editor.label()
+        )
+    }
+
     /// Averages the time between frames that follow each other closely; a pause (the
     /// window idle, waiting for input) is not a frame time and is left out.
     fn note_frame_interval(&mut self, now: Instant) {
@@ -673,7 +735,11 @@ impl QuadrantApp {
             return;
         };
         shot.frames += 1;
-        if shot.requested || shot.frames < SCREENSHOT_AFTER_FRAMES || self.session.is_busy() {
+        if shot.requested
+            || shot.frames < SCREENSHOT_AFTER_FRAMES
+            || self.session.is_busy()
+            || self.sensitivity.is_running()
+        {
             ctx.request_repaint();
             return;
         }
@@ -720,6 +786,17 @@ impl eframe::App for QuadrantApp {
         let started = Instant::now();
         self.note_frame_interval(started);
         self.session.poll();
+        let context = self.sweep_context();
+        self.sensitivity.poll(&context);
+        // A screenshot of the sensitivity view shows a sweep of the starting maneuver.
+        if self.screenshot.is_some()
+            && self.view == View::Sensitivity
+            && self.sensitivity.sweep.is_none()
+            && !self.sensitivity.is_running()
+            && self.sensitivity.problem.is_none()
+        {
+            self.sensitivity.start(&self.session, Some(ui.ctx()));
+        }
         let ctx = ui.ctx().clone();
         // The panels get no fill of their own: the window is cleared to their colour
         // (`clear_color`), which costs a software rasterizer nothing, where egui's
@@ -743,6 +820,14 @@ impl eframe::App for QuadrantApp {
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
             if self.view == View::Characteristics {
                 egui::ScrollArea::vertical().show(ui, |ui| self.characteristics(ui));
+            } else if self.view == View::Sensitivity {
+                let render_state = self.render_state.clone();
+                if let Some(key) = self
+                    .sensitivity
+                    .show(ui, &self.session, render_state.as_ref())
+                {
+                    self.select_coefficient(key);
+                }
             } else {
                 let figures = self.current_figures();
                 let revision = self.session.revision;

@@ -15,16 +15,18 @@ pub enum View {
     CrossFlow,
     Propulsion,
     Characteristics,
+    Sensitivity,
 }
 
 impl View {
-    pub const ALL: [View; 6] = [
+    pub const ALL: [View; 7] = [
         View::Trajectory,
         View::Time,
         View::Forces,
         View::CrossFlow,
         View::Propulsion,
         View::Characteristics,
+        View::Sensitivity,
     ];
 
     /// The name the command line uses (`--view`).
@@ -36,6 +38,7 @@ impl View {
             View::CrossFlow => "crossflow",
             View::Propulsion => "propulsion",
             View::Characteristics => "characteristics",
+            View::Sensitivity => "sensitivity",
         }
     }
 
@@ -47,6 +50,7 @@ impl View {
             View::CrossFlow => "Cross flow",
             View::Propulsion => "Propeller and rudder",
             View::Characteristics => "Characteristics",
+            View::Sensitivity => "Sensitivity",
         }
     }
 }
@@ -154,7 +158,8 @@ pub fn figures(
                 build(FigureName::Fig10, file_ship, &[]),
             ),
         ],
-        View::Characteristics => Vec::new(),
+        // The sensitivity explorer builds its own chart from its sweep.
+        View::Characteristics | View::Sensitivity => Vec::new(),
     }
 }
 

@@ -160,7 +160,7 @@ fn caption(sweep: &Sweep, count: usize) -> String {
 pub fn row_at(sweep: &Sweep, bars: usize, point: [f64; 2]) -> Option<&SensitivityRow> {
     let rows = shown(sweep, bars.max(1));
     let from_top = rows.len() as f64 + 0.5 - point[1];
-    if !(from_top >= 0.0) {
+    if from_top.is_nan() || from_top < 0.0 {
         return None;
     }
     rows.get(from_top as usize).copied()

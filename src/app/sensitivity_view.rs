@@ -1,0 +1,260 @@
+//! The app's sensitivity explorer: a sweep of every coefficient at -p % and +p %
+//! ([`crate::sensitivity`]) for the current maneuver, run on a worker thread with a
+//! progress bar, shown as a tornado chart whose bars select their coefficient.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::thread;
+
+use eframe::egui;
+use eframe::egui_wgpu::RenderState;
+
+use super::plot_view::PlotView;
+use super::session::Session;
+use crate::characteristics::{column_names, column_title};
+use crate::maneuver::Maneuver;
+use crate::plot::figure::Figure;
+use crate::plot::figures::tornado::{self, DEFAULT_BARS};
+use crate::sensitivity::{DEFAULT_PERCENT, Sweep, SweepSpec, sweep};
+
+/// What a sweep reports while it runs, shared with its worker thread.
+#[derive(Default)]
+struct Progress {
+    done: AtomicUsize,
+    total: AtomicUsize,
+    outcome: Mutex<Option<Result<Sweep, String>>>,
+}
+
+pub struct SensitivityExplorer {
+    /// The characteristic's column name (`tactical_diameter_m`, ...).
+    pub characteristic: Option<&'static str>,
+    pub percent: f64,
+    running: Option<Arc<Progress>>,
+    /// The last finished sweep, the figure drawn from it and their revision.
+    pub sweep: Option<Arc<Sweep>>,
+    figures: Arc<Vec<Figure>>,
+    revision: u64,
+    pub problem: Option<String>,
+    plot: PlotView,
+}
+
+impl Default for SensitivityExplorer {
+    fn default() -> Self {
+        Self {
+            characteristic: None,
+            percent: DEFAULT_PERCENT,
+            running: None,
+            sweep: None,
+            figures: Arc::new(Vec::new()),
+            revision: 0,
+            problem: None,
+            plot: PlotView::default(),
+        }
+    }
+}
+
+/// The characteristic a maneuver's sweep starts with: the one its sensitivity is
+/// usually quoted for.
+fn default_characteristic(maneuver: &Maneuver) -> Option<&'static str> {
+    let names = column_names(maneuver);
+    let preferred = match maneuver {
+        Maneuver::Zigzag(_) => "alpha_01_deg",
+        Maneuver::Turning(_) => "tactical_diameter_m",
+        Maneuver::Crashback(_) => "head_reach_m",
+        Maneuver::Orders(_) => "",
+    };
+    names
+        .iter()
+        .copied()
+        .find(|n| *n == preferred)
+        .or_else(|| names.first().copied())
+}
+
+impl SensitivityExplorer {
+    /// The tornado chart of the last sweep (none before the first).
+    pub fn figures(&self) -> Arc<Vec<Figure>> {
+        Arc::clone(&self.figures)
+    }
+
+    /// Back to the whole chart after panning or zooming it.
+    pub fn fit(&mut self) {
+        self.plot.fit();
+    }
+
+    /// Where on screen the bar of the row ranked `rank` (0 the largest effect) was
+    /// drawn: the middle of its -p % bar, or of its +p % bar where that one is missing.
+    pub fn bar_position(&self, rank: usize) -> Option<egui::Pos2> {
+        let sweep = self.sweep.as_ref()?;
+        let shown: Vec<_> = sweep
+            .rows
+            .iter()
+            .filter(|row| row.effect_percent(sweep.base).is_some())
+            .take(DEFAULT_BARS)
+            .collect();
+        let row = shown.get(rank)?;
+        let (change, offset) = match row.minus.change_percent(sweep.base) {
+            Some(change) => (change, 0.2),
+            None => (row.plus.change_percent(sweep.base)?, -0.2),
+        };
+        // Rows are one apart, the largest effect at the top (y = the number shown).
+        let y = (shown.len() - rank) as f64 + offset;
+        self.plot.to_screen(0, [0.5 * change, y])
+    }
+
+    pub fn is_running(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// Starts a sweep of the session's edited ship, condition, approach speed and
+    /// maneuver; `ctx`, if given, is woken as it progresses.
+    pub fn start(&mut self, session: &Session, ctx: Option<&egui::Context>) {
+        let maneuver = match session.editor.maneuver() {
+            Ok(maneuver) => maneuver,
+            Err(e) => {
+                self.problem = Some(e);
+                return;
+            }
+        };
+        let Some(characteristic) = self
+            .characteristic
+            .filter(|c| column_names(&maneuver).contains(c))
+            .or_else(|| default_characteristic(&maneuver))
+        else {
+            self.problem = Some("a schedule of orders has no characteristics to sweep".to_owned());
+            return;
+        };
+        self.characteristic = Some(characteristic);
+        let mut file = session.edited.clone();
+        file.approach_speed_kn = session.speed_kn;
+        let spec = SweepSpec {
+            condition: session.condition,
+            maneuver,
+            characteristic: characteristic.to_owned(),
+            percent: self.percent,
+        };
+        let progress = Arc::new(Progress::default());
+        let shared = Arc::clone(&progress);
+        let wake = ctx.cloned();
+        thread::spawn(move || {
+            let report = |done: usize, total: usize| {
+                shared.total.store(total, Ordering::Relaxed);
+                shared.done.store(done, Ordering::Relaxed);
+                if let Some(ctx) = &wake {
+                    ctx.request_repaint();
+                }
+            };
+            let outcome = sweep(&file, &spec, &report).map_err(|e| e.to_string());
+            if let Ok(mut slot) = shared.outcome.lock() {
+                *slot = Some(outcome);
+            }
+            if let Some(ctx) = &wake {
+                ctx.request_repaint();
+            }
+        });
+        self.problem = None;
+        self.running = Some(progress);
+    }
+
+    /// Takes a finished sweep's result; true when one arrived.
+    pub fn poll(&mut self, context: &str) -> bool {
+        let Some(progress) = &self.running else {
+            return false;
+        };
+        let outcome = match progress.outcome.lock() {
+            Ok(mut slot) => slot.take(),
+            Err(_) => Some(Err("the sweep's worker failed".to_owned())),
+        };
+        let Some(outcome) = outcome else {
+            return false;
+        };
+        self.running = None;
+        match outcome {
+            Ok(sweep) => {
+                self.figures = Arc::new(vec![tornado::figure(&sweep, context, DEFAULT_BARS)]);
+                self.sweep = Some(Arc::new(sweep));
+                self.revision += 1;
+            }
+            Err(e) => self.problem = Some(e),
+        }
+        true
+    }
+
+    /// Blocks until a running sweep has finished (for tests and screenshots).
+    pub fn wait(&mut self, context: &str) {
+        while self.running.is_some() && !self.poll(context) {
+            thread::sleep(std::time::Duration::from_millis(5));
+        }
+    }
+
+    /// The controls, the progress and the chart. Returns the key of the coefficient
+    /// whose bar was clicked.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        session: &Session,
+        render_state: Option<&RenderState>,
+    ) -> Option<String> {
+        let maneuver = session.editor.maneuver().ok();
+        ui.horizontal(|ui| {
+            let label = ui.label("Characteristic");
+            let names = maneuver.as_ref().map(column_names).unwrap_or_default();
+            let selected = self
+                .characteristic
+                .filter(|c| names.contains(c))
+                .or_else(|| maneuver.as_ref().and_then(default_characteristic));
+            let title = |name: &str| column_title(name).unwrap_or("?").to_owned();
+            egui::ComboBox::from_id_salt("sensitivity characteristic")
+                .selected_text(selected.map_or_else(String::new, title))
+                .show_ui(ui, |ui| {
+                    for name in names {
+                        ui.selectable_value(&mut self.characteristic, Some(name), title(name));
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            if self.characteristic.is_none() {
+                self.characteristic = selected;
+            }
+            ui.label("±");
+            ui.add(
+                egui::DragValue::new(&mut self.percent)
+                    .range(0.5..=50.0)
+                    .speed(0.5)
+                    .suffix(" %"),
+            );
+            let run = ui
+                .add_enabled(!self.is_running(), egui::Button::new("Run sweep"))
+                .on_hover_text("re-simulate with each coefficient at -p % and +p %");
+            if run.clicked() {
+                self.start(session, Some(ui.ctx()));
+            }
+            if let Some(progress) = &self.running {
+                let total = progress.total.load(Ordering::Relaxed).max(1);
+                let done = progress.done.load(Ordering::Relaxed);
+                ui.add(
+                    egui::ProgressBar::new(done as f32 / total as f32)
+                        .desired_width(220.0)
+                        .text(format!("{done} of {total} runs")),
+                );
+            }
+        });
+        if let Some(problem) = &self.problem {
+            ui.colored_label(egui::Color32::DARK_RED, problem);
+        }
+        let Some(sweep) = self.sweep.clone() else {
+            ui.add_space(12.0);
+            ui.label(
+                "Run a sweep to see which coefficients move the chosen characteristic most: \
+                 each is set to -p % and +p % of its value in turn and the maneuver re-simulated. \
+                 Click a bar to select its slider.",
+            );
+            return None;
+        };
+        let clicked = self
+            .plot
+            .show(ui, render_state, &self.figures, self.revision);
+        clicked
+            .and_then(|point| tornado::row_at(&sweep, DEFAULT_BARS, point))
+            .map(|row| row.key.clone())
+    }
+}
