@@ -33,6 +33,12 @@ impl PropellerCurve {
     /// The coefficient at advance angle eps in (-pi, pi].
     pub fn value(&self, eps_rad: f64) -> f64 {
         let (sin, cos) = eps_rad.sin_cos();
+        self.value_with(eps_rad, sin, cos)
+    }
+
+    /// The coefficient at eps given its sine and cosine, which the caller may know
+    /// without a trigonometric call.
+    pub fn value_with(&self, eps_rad: f64, sin: f64, cos: f64) -> f64 {
         if (0.0..self.low_eps_limit_rad).contains(&eps_rad) {
             self.constant + self.cos_eps * cos + self.sin_eps * sin
         } else {
@@ -101,12 +107,18 @@ impl Propeller {
         let inflow = (1.0 - wake_fraction) * u_m_s;
         let blade_speed = 0.7 * PI * shaft_rate_rps * self.diameter_m;
         let eps = inflow.atan2(blade_speed);
-        let dynamic = 0.5
-            * water_density_kg_m3
-            * self.disk_area_m2()
-            * (inflow * inflow + blade_speed * blade_speed);
-        let thrust = self.thrust_coefficient.value(eps) * dynamic;
-        let torque = self.torque_coefficient.value(eps) * dynamic * self.diameter_m;
+        let speed_squared = inflow * inflow + blade_speed * blade_speed;
+        // sin eps and cos eps from the sides of the velocity triangle; at rest the
+        // dynamic pressure is 0 and any finite pair will do.
+        let (sin, cos) = if speed_squared > 0.0 {
+            let speed = speed_squared.sqrt();
+            (inflow / speed, blade_speed / speed)
+        } else {
+            (0.0, 1.0)
+        };
+        let dynamic = 0.5 * water_density_kg_m3 * self.disk_area_m2() * speed_squared;
+        let thrust = self.thrust_coefficient.value_with(eps, sin, cos) * dynamic;
+        let torque = self.torque_coefficient.value_with(eps, sin, cos) * dynamic * self.diameter_m;
         let (y_per_t, n_per_t_bis) = if thrust >= 0.0 {
             (
                 self.side_force_per_thrust_ahead,

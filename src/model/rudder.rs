@@ -168,8 +168,16 @@ impl Rudder {
         let lift = (1.0 + self.k_lr * ratio) * lift0;
         let drag = (1.0 + self.k_dr * ratio) * drag0;
         // Eqs. (48)-(49) and (57).
-        let dynamic = 0.5 * water_density_kg_m3 * self.area_m2 * (ubar_r * ubar_r + v_r * v_r);
-        let (sin_b, cos_b) = beta_r.sin_cos();
+        let speed_squared = ubar_r * ubar_r + v_r * v_r;
+        let dynamic = 0.5 * water_density_kg_m3 * self.area_m2 * speed_squared;
+        // sin beta_R and cos beta_R from the sides of the flow triangle; without flow
+        // the forces vanish whatever the pair.
+        let (sin_b, cos_b) = if speed_squared > 0.0 {
+            let speed = speed_squared.sqrt();
+            (-v_r / speed, ubar_r / speed)
+        } else {
+            (0.0, 1.0)
+        };
         let x = dynamic * (lift * sin_b - drag * cos_b);
         let y = dynamic * (lift * cos_b + drag * sin_b);
         let n = (1.0 - self.k_nr * ratio) * y * self.x_r_m;
@@ -187,7 +195,14 @@ impl Rudder {
 
 /// Wraps an angle to (-pi, pi].
 pub fn wrap_angle(angle_rad: f64) -> f64 {
-    let wrapped = (angle_rad + PI).rem_euclid(2.0 * PI) - PI;
+    let shifted = angle_rad + PI;
+    // The remainder is the identity on [0, 2 pi), where nearly every call lands.
+    let reduced = if (0.0..2.0 * PI).contains(&shifted) {
+        shifted
+    } else {
+        shifted.rem_euclid(2.0 * PI)
+    };
+    let wrapped = reduced - PI;
     if wrapped <= -PI {
         wrapped + 2.0 * PI
     } else {
