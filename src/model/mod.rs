@@ -1,6 +1,7 @@
 //! The hydrodynamic model of Sect. 2.2: one unit per force mechanism, summed in
 //! [`forces`], and the equations of motion (1)-(7) in [`motion`].
 
+pub mod atan2;
 pub mod cross_flow;
 pub mod forces;
 pub mod hull_lifting;

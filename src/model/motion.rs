@@ -102,14 +102,23 @@ pub fn derivative(ship: &Ship, scale: Scale, state: &ShipState, controls: &Contr
         shaft_rate_rps: state.shaft_rate_rps,
         rudder_angle_rad: controls.rudder_angle_rad,
     };
-    let mut forces = forces::evaluate(ship, scale, &inputs);
+    // Built in place: the breakdown is large, and moving it into the result would
+    // copy it.
+    let mut out = Derivative {
+        rate: [0.0; STATE_LEN],
+        forces: forces::evaluate(ship, scale, &inputs),
+        engine_torque_n_m: 0.0,
+    };
+    let forces = &mut out.forces;
     let f = forces.total();
     let m = ship.mass_kg;
     let xg = ship.x_g_m;
     let added = &ship.ideal_fluid;
 
     // (4): (m - X_ud) u' = X + m (v r + x_G r^2)
-    let u_dot = (f.x_n + m * (v * r + xg * r * r)) / (m - added.x_ud_kg);
+    // The reciprocals depend on the ship alone, so they are ready before the forces.
+    let per_surge_mass = 1.0 / (m - added.x_ud_kg);
+    let u_dot = (f.x_n + m * (v * r + xg * r * r)) * per_surge_mass;
     // (5)-(6): [m - Y_vd, m x_G - Y_rd; m x_G - N_vd, I_zz - N_rd] [v'; r'] = rhs
     let a11 = m - added.y_vd_kg;
     let a12 = m * xg - added.y_rd_kg_m;
@@ -117,9 +126,9 @@ pub fn derivative(ship: &Ship, scale: Scale, state: &ShipState, controls: &Contr
     let a22 = ship.yaw_inertia_kg_m2 - added.n_rd_kg_m2;
     let b1 = f.y_n - m * u * r;
     let b2 = f.n_n_m - m * xg * u * r;
-    let det = a11 * a22 - a12 * a21;
-    let v_dot = (b1 * a22 - a12 * b2) / det;
-    let r_dot = (a11 * b2 - a21 * b1) / det;
+    let per_det = 1.0 / (a11 * a22 - a12 * a21);
+    let v_dot = (b1 * a22 - a12 * b2) * per_det;
+    let r_dot = (a11 * b2 - a21 * b1) * per_det;
 
     forces.ideal_fluid += added.acceleration_forces(Acceleration {
         u_m_s2: u_dot,
@@ -143,17 +152,15 @@ pub fn derivative(ship: &Ship, scale: Scale, state: &ShipState, controls: &Contr
         }
     };
     let (sin_psi, cos_psi) = state.psi_rad.sin_cos();
-    Derivative {
-        rate: [
-            u * cos_psi - v * sin_psi, // (1)
-            u * sin_psi + v * cos_psi, // (2)
-            r,                         // (3)
-            u_dot,
-            v_dot,
-            r_dot,
-            shaft_dot, // (7)
-        ],
-        forces,
-        engine_torque_n_m: engine_torque,
-    }
+    out.rate = [
+        u * cos_psi - v * sin_psi, // (1)
+        u * sin_psi + v * cos_psi, // (2)
+        r,                         // (3)
+        u_dot,
+        v_dot,
+        r_dot,
+        shaft_dot, // (7)
+    ];
+    out.engine_torque_n_m = engine_torque;
+    out
 }

@@ -15,31 +15,41 @@ pub struct PropellerCurve {
     pub sin_eps: f64,
     pub cos_abs_cos: f64,
     pub sin_abs_sin: f64,
+    /// cos of the limit, so that the branch is chosen from cos eps without an angle.
+    cos_low_eps_limit: f64,
 }
 
 impl PropellerCurve {
     /// From the file's values, divided by `scale` (10 for the printed 10 C_Q*).
     pub fn from_file(file: &PropellerCurveFile, scale: f64) -> Self {
+        let low_eps_limit_rad = file.low_eps_limit_deg.to_radians();
         Self {
-            low_eps_limit_rad: file.low_eps_limit_deg.to_radians(),
+            low_eps_limit_rad,
             constant: file.r#const / scale,
             cos_eps: file.cos_eps / scale,
             sin_eps: file.sin_eps / scale,
             cos_abs_cos: file.cos_abs_cos / scale,
             sin_abs_sin: file.sin_abs_sin / scale,
+            cos_low_eps_limit: low_eps_limit_rad.cos(),
         }
     }
 
     /// The coefficient at advance angle eps in (-pi, pi].
     pub fn value(&self, eps_rad: f64) -> f64 {
         let (sin, cos) = eps_rad.sin_cos();
-        self.value_with(eps_rad, sin, cos)
+        self.form((0.0..self.low_eps_limit_rad).contains(&eps_rad), sin, cos)
     }
 
-    /// The coefficient at eps given its sine and cosine, which the caller may know
-    /// without a trigonometric call.
-    pub fn value_with(&self, eps_rad: f64, sin: f64, cos: f64) -> f64 {
-        if (0.0..self.low_eps_limit_rad).contains(&eps_rad) {
+    /// The coefficient at the advance angle whose sine and cosine are given, without
+    /// the angle: 0 <= eps < limit (the first-quadrant fit) is sin eps >= 0 and
+    /// cos eps > cos limit, since cos decreases on [0, pi]. It agrees with
+    /// [`PropellerCurve::value`] except within rounding of the limit.
+    pub fn value_at(&self, sin: f64, cos: f64) -> f64 {
+        self.form(sin >= 0.0 && cos > self.cos_low_eps_limit, sin, cos)
+    }
+
+    fn form(&self, first_quadrant_fit: bool, sin: f64, cos: f64) -> f64 {
+        if first_quadrant_fit {
             self.constant + self.cos_eps * cos + self.sin_eps * sin
         } else {
             self.cos_abs_cos * cos * cos.abs() + self.sin_abs_sin * sin * sin.abs()
@@ -66,12 +76,19 @@ pub struct Propeller {
 pub struct PropellerState {
     /// u_p = (1 - w) u, Eq. (45).
     pub inflow_m_s: f64,
-    /// eps of Eq. (40), in (-pi, pi].
-    pub advance_angle_rad: f64,
+    /// c_p = 0.7 pi n D of Eq. (40), the blade speed at 0.7 R.
+    pub blade_speed_m_s: f64,
     pub thrust_n: f64,
     pub torque_n_m: f64,
     /// X_P, Y_P, N_P of Eqs. (45)-(46).
     pub force: Force3,
+}
+
+impl PropellerState {
+    /// eps of Eq. (40), in (-pi, pi].
+    pub fn advance_angle_rad(&self) -> f64 {
+        self.inflow_m_s.atan2(self.blade_speed_m_s)
+    }
 }
 
 impl From<&PropellerFile> for Propeller {
@@ -95,6 +112,7 @@ impl Propeller {
     }
 
     /// Thrust, torque and forces at surge speed u and shaft rate n, Eqs. (40)-(46).
+    #[inline]
     pub fn evaluate(
         &self,
         u_m_s: f64,
@@ -106,7 +124,6 @@ impl Propeller {
     ) -> PropellerState {
         let inflow = (1.0 - wake_fraction) * u_m_s;
         let blade_speed = 0.7 * PI * shaft_rate_rps * self.diameter_m;
-        let eps = inflow.atan2(blade_speed);
         let speed_squared = inflow * inflow + blade_speed * blade_speed;
         // sin eps and cos eps from the sides of the velocity triangle; at rest the
         // dynamic pressure is 0 and any finite pair will do.
@@ -117,8 +134,8 @@ impl Propeller {
             (0.0, 1.0)
         };
         let dynamic = 0.5 * water_density_kg_m3 * self.disk_area_m2() * speed_squared;
-        let thrust = self.thrust_coefficient.value_with(eps, sin, cos) * dynamic;
-        let torque = self.torque_coefficient.value_with(eps, sin, cos) * dynamic * self.diameter_m;
+        let thrust = self.thrust_coefficient.value_at(sin, cos) * dynamic;
+        let torque = self.torque_coefficient.value_at(sin, cos) * dynamic * self.diameter_m;
         let (y_per_t, n_per_t_bis) = if thrust >= 0.0 {
             (
                 self.side_force_per_thrust_ahead,
@@ -132,7 +149,7 @@ impl Propeller {
         };
         PropellerState {
             inflow_m_s: inflow,
-            advance_angle_rad: eps,
+            blade_speed_m_s: blade_speed,
             thrust_n: thrust,
             torque_n_m: torque,
             force: Force3::new(
@@ -193,6 +210,24 @@ mod tests {
         assert!((ct(-90.0) - 0.671).abs() < 1e-12);
         let cq = p.torque_coefficient.value(0.0);
         assert!((cq - (1.378 - 1.171) / 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_branch_from_sine_and_cosine_matches_the_angle() {
+        let p = tanker();
+        for curve in [p.thrust_coefficient, p.torque_coefficient] {
+            for i in -3600..=3600 {
+                let eps = (i as f64 * 0.05).to_radians();
+                let (sin, cos) = eps.sin_cos();
+                assert_eq!(curve.value_at(sin, cos), curve.value(eps), "eps {eps}");
+            }
+            // Just inside and outside the fit's range.
+            let limit = curve.low_eps_limit_rad;
+            for eps in [1e-9, -1e-9, limit - 1e-9, limit + 1e-9] {
+                let (sin, cos) = eps.sin_cos();
+                assert_eq!(curve.value_at(sin, cos), curve.value(eps), "eps {eps}");
+            }
+        }
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Rudder forces with hull and propeller interaction, Eqs. (47)-(57).
 
+use super::atan2::atan2;
 use super::{Force3, Velocity};
 use crate::ship::file::RudderFile;
 use crate::units::sign_or_plus;
@@ -18,6 +19,7 @@ impl RudderTable {
     /// (C_LR0, C_DR0) at delta_e in (-pi, pi]. Lift is odd and drag even in delta_e;
     /// for flow from astern (|delta_e| > 90 deg) the table is mirrored:
     /// C_L(d) = -C_L(180 deg - d), C_D(d) = C_D(180 deg - d).
+    #[inline]
     pub fn coefficients(&self, delta_e_rad: f64) -> (f64, f64) {
         let magnitude = delta_e_rad.abs().min(PI);
         let (angle, lift_sign) = if magnitude <= 0.5 * PI {
@@ -42,7 +44,13 @@ impl RudderTable {
         if angle_rad >= points[last] {
             return (self.lift[last], self.drag[last]);
         }
-        let upper = points.partition_point(|&p| p <= angle_rad).min(last);
+        // A forward scan: the table is short, and successive calls land in the same
+        // interval, so the branches predict well.
+        let upper = points
+            .iter()
+            .position(|&p| p > angle_rad)
+            .unwrap_or(last)
+            .min(last);
         let lower = upper - 1;
         let fraction = (angle_rad - points[lower]) / (points[upper] - points[lower]);
         let lerp = |values: &[f64]| values[lower] + fraction * (values[upper] - values[lower]);
@@ -118,6 +126,7 @@ pub struct RudderState {
 
 impl Rudder {
     /// X_R, Y_R, N_R of Eqs. (47)-(57) at rudder angle delta (positive to port).
+    #[inline]
     pub fn evaluate(
         &self,
         velocity: Velocity,
@@ -137,8 +146,11 @@ impl Rudder {
         let u_r = (1.0 - rudder_wake_fraction) * u;
         let v_r = (v + r * self.x_r_m) * self.k_hr;
         // Eqs. (51)-(53): slipstream speed and contracted diameter at the rudder.
-        let loading =
-            u_p * u_p + s * 2.0 * wash.thrust_n / (water_density_kg_m3 * wash.disk_area_m2);
+        // The divisions by constants become products with reciprocals that do not wait
+        // for the thrust: they are off the evaluation's longest chain of operations.
+        let thrust_factor = s * 2.0 / (water_density_kg_m3 * wash.disk_area_m2);
+        let per_area = 1.0 / self.area_m2;
+        let loading = u_p * u_p + thrust_factor * wash.thrust_n;
         let induced_far = s * loading.max(0.0).sqrt() - u_p;
         let u_rp = u_p + ((self.k_pr - 0.5) * s + 0.5) * induced_far;
         let slipstream_diameter = if u_rp == 0.0 {
@@ -154,9 +166,9 @@ impl Rudder {
         // Eq. (54): area-weighted mean of u|u| over the rudder.
         let mean_square = (slipstream_area * u_rp * u_rp.abs()
             + (self.area_m2 - slipstream_area) * u_r * u_r.abs())
-            / self.area_m2;
+            * per_area;
         let ubar_r = sign_or_plus(mean_square) * mean_square.abs().sqrt();
-        let beta_r = (-v_r).atan2(ubar_r);
+        let beta_r = atan2(-v_r, ubar_r);
         let effective_angle = wrap_angle(rudder_angle_rad + beta_r);
         let ratio = if ubar_r == 0.0 {
             if u_p != 0.0 { 1.0 } else { 0.0 }
