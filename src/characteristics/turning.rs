@@ -51,9 +51,7 @@ impl TurningCharacteristics {
         out.transfer_m = at(Component::Y0, t90);
         out.tactical_diameter_m = at(Component::Y0, t180);
         out.max_advance_m = t180.and_then(|t| history.max_value(Component::X0, 0.0, t));
-        out.max_transfer_m = t360
-            .and_then(|t| history.argmax_abs(Component::Y0, 0.0, t))
-            .map(|s| s.state.y0_m);
+        out.max_transfer_m = t360.and_then(|t| history.extreme_abs(Component::Y0, 0.0, t));
         if let Some(last) = history.last()
             && last.state.psi_rad.abs() >= 2.0 * PI
         {

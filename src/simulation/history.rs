@@ -1,6 +1,8 @@
 //! The recorded time history of a run, with cubic Hermite interpolation between
 //! samples (each sample carries the state and its derivative), so that crossings and
-//! extremes are located between steps rather than rounded to them.
+//! extremes are located between steps rather than rounded to them. An instant where
+//! the derivative jumps (a shaft-rate ramp's start or end) may appear twice, with the
+//! derivative from either side.
 
 use crate::model::forces::ForceBreakdown;
 use crate::model::motion::{STATE_LEN, ShipState};
@@ -118,41 +120,92 @@ impl History {
         None
     }
 
-    /// The largest |component| over [from_s, to_s], with the interval's ends interpolated.
+    /// The largest |component| over [from_s, to_s] on the interpolant.
     pub fn max_abs(&self, component: Component, from_s: f64, to_s: f64) -> Option<f64> {
-        let ends = [from_s, to_s]
-            .into_iter()
-            .filter_map(|t| self.value_at(component, t));
-        self.samples
-            .iter()
-            .filter(|s| s.time_s >= from_s && s.time_s <= to_s)
-            .map(|s| s.value(component))
-            .chain(ends)
+        self.extreme(component, from_s, to_s, f64::abs)
             .map(f64::abs)
-            .reduce(f64::max)
     }
 
-    /// The sample of largest |component| over [from_s, to_s].
-    pub fn argmax_abs(&self, component: Component, from_s: f64, to_s: f64) -> Option<&Sample> {
-        self.samples
-            .iter()
-            .filter(|s| s.time_s >= from_s && s.time_s <= to_s)
-            .max_by(|a, b| {
-                a.value(component)
-                    .abs()
-                    .total_cmp(&b.value(component).abs())
-            })
+    /// The value of `component` where its magnitude is largest over [from_s, to_s], on
+    /// the interpolant (signed).
+    pub fn extreme_abs(&self, component: Component, from_s: f64, to_s: f64) -> Option<f64> {
+        self.extreme(component, from_s, to_s, f64::abs)
     }
 
-    /// The largest value of `component` over [from_s, to_s].
+    /// The largest value of `component` over [from_s, to_s] on the interpolant.
     pub fn max_value(&self, component: Component, from_s: f64, to_s: f64) -> Option<f64> {
-        self.samples
-            .iter()
-            .filter(|s| s.time_s >= from_s && s.time_s <= to_s)
-            .map(|s| s.value(component))
-            .chain(self.value_at(component, to_s))
-            .reduce(f64::max)
+        self.extreme(component, from_s, to_s, |value| value)
     }
+
+    /// The value of `component` that maximises `key` over [from_s, to_s]. The candidates
+    /// are the interval's ends, the samples within it, and the turning points of each
+    /// segment's cubic, so that a peak between two samples is not cut off.
+    fn extreme(
+        &self,
+        component: Component,
+        from_s: f64,
+        to_s: f64,
+        key: impl Fn(f64) -> f64,
+    ) -> Option<f64> {
+        if from_s > to_s {
+            return None;
+        }
+        let mut best: Option<f64> = None;
+        let mut offer = |value: f64| {
+            if best.is_none_or(|b| key(value) > key(b)) {
+                best = Some(value);
+            }
+        };
+        offer(self.value_at(component, from_s)?);
+        offer(self.value_at(component, to_s)?);
+        let first = self.samples.partition_point(|s| s.time_s <= from_s);
+        for i in first.max(1)..self.samples.len() {
+            let (a, b) = (&self.samples[i - 1], &self.samples[i]);
+            if a.time_s >= to_s {
+                break;
+            }
+            if b.time_s <= to_s {
+                offer(b.value(component));
+            }
+            for fraction in hermite_turning_points(a, b, component)
+                .into_iter()
+                .flatten()
+            {
+                let time_s = a.time_s + fraction * (b.time_s - a.time_s);
+                if time_s >= from_s && time_s <= to_s {
+                    offer(hermite(a, b, component, time_s));
+                }
+            }
+        }
+        best
+    }
+}
+
+/// The fractions in (0, 1) of the segment [a, b] where its cubic Hermite interpolant of
+/// `component` has zero slope: the roots of the quadratic derivative.
+fn hermite_turning_points(a: &Sample, b: &Sample, component: Component) -> [Option<f64>; 2] {
+    let h = b.time_s - a.time_s;
+    if h <= 0.0 {
+        return [None, None];
+    }
+    let (y0, y1) = (a.value(component), b.value(component));
+    let (d0, d1) = (a.value_rate(component) * h, b.value_rate(component) * h);
+    // d/ds of the interpolant: qa s^2 + qb s + qc.
+    let qa = 6.0 * (y0 - y1) + 3.0 * (d0 + d1);
+    let qb = 6.0 * (y1 - y0) - 4.0 * d0 - 2.0 * d1;
+    let qc = d0;
+    let inside = |s: f64| (s > 0.0 && s < 1.0).then_some(s);
+    if qa == 0.0 {
+        return [if qb != 0.0 { inside(-qc / qb) } else { None }, None];
+    }
+    let discriminant = qb * qb - 4.0 * qa * qc;
+    if discriminant < 0.0 {
+        return [None, None];
+    }
+    // The cancellation-free pair of roots.
+    let q = -0.5 * (qb + discriminant.sqrt().copysign(qb));
+    let second = if q != 0.0 { inside(qc / q) } else { None };
+    [inside(q / qa), second]
 }
 
 #[cfg(test)]
@@ -200,9 +253,25 @@ mod tests {
         let v = history.value_at(Component::Psi, 2.1).unwrap_or(f64::NAN);
         assert!((v - 2.1f64.sin()).abs() < 1e-5);
         assert_eq!(history.crossing(Component::Psi, 2.0, 0.0), None);
+        // The peak lies between samples (pi/2 is no multiple of 0.25): the interpolant's
+        // turning point finds it to 1e-5 (the cubic's error, h^4/384), where the samples
+        // alone miss it by 2.5e-3.
         let peak = history
             .max_abs(Component::Psi, 0.0, 3.0)
             .unwrap_or(f64::NAN);
-        assert!((peak - 1.0).abs() < 1e-2);
+        assert!((peak - 1.0).abs() < 1e-5, "{peak}");
+        let trough = history
+            .extreme_abs(Component::Psi, 3.0, 6.0)
+            .unwrap_or(f64::NAN);
+        assert!((trough + 1.0).abs() < 1e-5, "{trough}");
+        let highest = history
+            .max_value(Component::Psi, 3.0, 9.0)
+            .unwrap_or(f64::NAN);
+        assert!((highest - 1.0).abs() < 1e-5, "{highest}");
+        // Over an interval without a turning point, the larger end.
+        let end = history
+            .max_value(Component::Psi, 0.1, 0.3)
+            .unwrap_or(f64::NAN);
+        assert!((end - 0.3f64.sin()).abs() < 1e-5, "{end}");
     }
 }
