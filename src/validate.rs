@@ -11,6 +11,7 @@ use crate::maneuver::turning::Turning;
 use crate::maneuver::zigzag::Zigzag;
 use crate::maneuver::{Maneuver, ManeuverError, RunSetup, simulate};
 use crate::ship::Ship;
+use crate::simulation::Integrator;
 
 /// The paper's tables as shipped with Quadrant (copies of ../shared/reference).
 pub const TABLE4_CSV: &str = include_str!("../assets/reference/tanker_table4_zigzag.csv");
@@ -136,11 +137,16 @@ fn read_reference(
     Ok(rows)
 }
 
-fn compare(ship: &Ship, rows: Vec<ReferenceRow>) -> Result<TableReport, ValidateError> {
+fn compare(
+    ship: &Ship,
+    rows: Vec<ReferenceRow>,
+    integrator: Integrator,
+) -> Result<TableReport, ValidateError> {
     let compared: Result<Vec<Row>, ValidateError> = rows
         .into_par_iter()
         .map(|row| {
-            let setup = RunSetup::new(ship, row.condition, row.maneuver.clone());
+            let mut setup = RunSetup::new(ship, row.condition, row.maneuver.clone());
+            setup.integrator = integrator;
             let run = simulate(ship, &setup).map_err(|source| ValidateError::Run {
                 row: row.label.clone(),
                 source,
@@ -215,6 +221,15 @@ pub fn validate(
     ship: &Ship,
     tables: &ReferenceTables<'_>,
 ) -> Result<ValidationReport, ValidateError> {
+    validate_with(ship, tables, Integrator::default())
+}
+
+/// [`validate`] with the given integrator, e.g. a fine fixed-step reference.
+pub fn validate_with(
+    ship: &Ship,
+    tables: &ReferenceTables<'_>,
+    integrator: Integrator,
+) -> Result<ValidationReport, ValidateError> {
     let zigzags = read_reference(tables.table4.0, tables.table4.1, 3, |k| {
         Maneuver::Zigzag(Zigzag {
             rudder_angle_rad: k[0].to_radians(),
@@ -226,7 +241,10 @@ pub fn validate(
             rudder_angle_rad: k[0].to_radians(),
         })
     })?;
-    let (table4, table5) = rayon::join(|| compare(ship, zigzags), || compare(ship, turns));
+    let (table4, table5) = rayon::join(
+        || compare(ship, zigzags, integrator),
+        || compare(ship, turns, integrator),
+    );
     Ok(ValidationReport {
         table4: table4?,
         table5: table5?,

@@ -120,7 +120,9 @@ fn run_writes_the_time_history_csv() {
     // 15 kn at the start, rudder moving to starboard at 2.32 deg/s.
     let second: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
     assert!((second[9].parse::<f64>().unwrap() - 15.0).abs() < 0.01);
-    assert!((second[8].parse::<f64>().unwrap() + 0.25 * 2.32).abs() < 1e-9);
+    let t: f64 = second[0].parse().unwrap();
+    assert!(t > 0.0 && t < 10.0, "{t}");
+    assert!((second[8].parse::<f64>().unwrap() + t * 2.32).abs() < 1e-6);
 }
 
 #[test]

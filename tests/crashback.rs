@@ -82,17 +82,33 @@ fn crashback_reverses_the_shaft_and_stops_at_u_zero() {
     );
     assert!(last.state.shaft_rate_rps < 0.0, "the shaft turns astern");
     assert_eq!(last.steam_fraction, Some(-1.0));
-    // The steam reached full astern 27 s after the order, linearly.
-    let at = |t: f64| {
+    // The steam reached full astern 27 s after the order, linearly: every sample on
+    // the ramp lies on the line, and the ramp's end is a sample of its own.
+    let q0 = run.approach.steam_fraction;
+    let on_ramp: Vec<_> = run
+        .history
+        .samples
+        .iter()
+        .filter(|s| s.time_s <= 27.0)
+        .collect();
+    assert!(on_ramp.len() >= 5, "{} samples on the ramp", on_ramp.len());
+    for s in &on_ramp {
+        let expected = q0 + (-1.0 - q0) * s.time_s / 27.0;
+        let steam = s.steam_fraction.unwrap();
+        assert!(
+            (steam - expected).abs() < 1e-12,
+            "t = {}: {steam}",
+            s.time_s
+        );
+    }
+    assert_eq!(on_ramp.last().map(|s| s.time_s), Some(27.0));
+    assert!(
         run.history
             .samples
             .iter()
-            .find(|s| s.time_s >= t)
-            .and_then(|s| s.steam_fraction)
-            .unwrap()
-    };
-    assert!((at(13.5) - 0.5 * (run.approach.steam_fraction - 1.0)).abs() < 0.02);
-    assert_eq!(at(27.0), -1.0);
+            .filter(|s| s.time_s > 27.0)
+            .all(|s| s.steam_fraction == Some(-1.0))
+    );
 }
 
 #[test]

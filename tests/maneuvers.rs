@@ -7,6 +7,7 @@ use quadrant::characteristics::Characteristics;
 use quadrant::condition::Condition;
 use quadrant::maneuver::zigzag::Zigzag;
 use quadrant::maneuver::{Maneuver, OrderSchedule, RunSetup, simulate};
+use quadrant::simulation::Integrator;
 use quadrant::simulation::history::Component;
 
 fn zigzag_20_20() -> Maneuver {
@@ -73,9 +74,9 @@ fn helm_reversals_happen_exactly_at_the_switch_heading() {
 fn characteristics_do_not_depend_on_the_step() {
     let ship = tanker();
     let mut coarse = RunSetup::new(&ship, Condition::Csrs, zigzag_20_20());
-    coarse.step_s = 0.5;
+    coarse.integrator = Integrator::Rk4 { step_s: 0.5 };
     let mut fine = coarse.clone();
-    fine.step_s = 0.05;
+    fine.integrator = Integrator::Rk4 { step_s: 0.05 };
     for ((name, a), (_, b)) in columns(&ship, &coarse)
         .into_iter()
         .zip(columns(&ship, &fine))

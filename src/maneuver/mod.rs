@@ -15,7 +15,7 @@ use crate::self_propulsion::{SelfPropulsionError, SelfPropulsionPoint, self_prop
 use crate::ship::Ship;
 use crate::simulation::controls::{EngineSetting, Ramp};
 use crate::simulation::history::History;
-use crate::simulation::{DEFAULT_STEP_S, SimulationError, Simulator};
+use crate::simulation::{Integrator, SimulationError, Simulator};
 pub use orders::OrderSchedule;
 pub use spec::Maneuver;
 
@@ -37,7 +37,8 @@ pub struct RunSetup {
     pub approach_speed_m_s: f64,
     /// Fixed duration; None lets the maneuver end where its characteristics are complete.
     pub duration_s: Option<f64>,
-    pub step_s: f64,
+    /// Adaptive Dormand-Prince by default; fixed-step RK4 for reference runs.
+    pub integrator: Integrator,
 }
 
 impl RunSetup {
@@ -47,7 +48,7 @@ impl RunSetup {
             maneuver,
             approach_speed_m_s: ship.approach_speed_m_s,
             duration_s: None,
-            step_s: DEFAULT_STEP_S,
+            integrator: Integrator::default(),
         }
     }
 }
@@ -77,18 +78,19 @@ pub fn start<'a>(
             EngineSetting::Steam(Ramp::constant(approach.steam_fraction))
         }
     };
-    let simulator = Simulator::new(ship, setup.condition.scale(), initial, engine, setup.step_s);
+    let simulator = Simulator::new(
+        ship,
+        setup.condition.scale(),
+        initial,
+        engine,
+        setup.integrator,
+    );
     Ok((simulator, approach))
 }
 
 /// Runs the maneuver of `setup` from its approach condition.
 pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverError> {
-    if !(setup.step_s > 0.0 && setup.step_s.is_finite()) {
-        return Err(ManeuverError::Invalid(format!(
-            "the integration step must be a positive number of seconds, not {}",
-            setup.step_s
-        )));
-    }
+    setup.integrator.check().map_err(ManeuverError::Invalid)?;
     if let Some(duration) = setup.duration_s
         && !(duration > 0.0 && duration.is_finite())
     {

@@ -14,7 +14,6 @@ pub const MAX_DURATION_S: f64 = 20_000.0;
 /// Relative change per [`STEADY_HORIZON_S`] below which speed and yaw rate count as steady.
 const STEADY_TOLERANCE: f64 = 1e-6;
 const STEADY_HORIZON_S: f64 = 100.0;
-const CHUNK_S: f64 = 10.0;
 
 /// Steady: u and r change by less than a part in a million per 100 s.
 pub fn is_steady(sample: &Sample) -> bool {
@@ -37,13 +36,7 @@ pub fn run(
         return Ok(());
     }
     // Past a full circle (Table 5's max transfer), then on to the steady turn.
-    while simulator.time_s() < MAX_DURATION_S {
-        let end = (simulator.time_s() + CHUNK_S).min(MAX_DURATION_S);
-        simulator.advance(end, None)?;
-        let past_full_circle = simulator.state().psi_rad.abs() >= 2.0 * PI;
-        if past_full_circle && simulator.history().last().is_some_and(is_steady) {
-            break;
-        }
-    }
+    let mut steady = |sample: &Sample| sample.state.psi_rad.abs() >= 2.0 * PI && is_steady(sample);
+    simulator.advance_until(MAX_DURATION_S, &mut steady)?;
     Ok(())
 }

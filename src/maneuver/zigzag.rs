@@ -28,7 +28,7 @@ pub fn run(
         let target = direction * zigzag.heading_switch_rad;
         let mut event = |s: &crate::model::motion::ShipState| s.psi_rad - target;
         match simulator.advance(end, Some(&mut event))? {
-            Stop::EndTime => return Ok(()),
+            Stop::EndTime | Stop::Condition => return Ok(()),
             Stop::Event => {
                 simulator.order_helm(direction * zigzag.rudder_angle_rad);
                 direction = -direction;
