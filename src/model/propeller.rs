@@ -40,12 +40,19 @@ impl PropellerCurve {
         self.form((0.0..self.low_eps_limit_rad).contains(&eps_rad), sin, cos)
     }
 
-    /// The coefficient at the advance angle whose sine and cosine are given, without
-    /// the angle: 0 <= eps < limit (the first-quadrant fit) is sin eps >= 0 and
-    /// cos eps > cos limit, since cos decreases on [0, pi]. It agrees with
-    /// [`PropellerCurve::value`] except within rounding of the limit.
-    pub fn value_at(&self, sin: f64, cos: f64) -> f64 {
-        self.form(sin >= 0.0 && cos > self.cos_low_eps_limit, sin, cos)
+    /// The coefficient times u_p^2 + c_p^2, from the sides of the velocity triangle of
+    /// Eq. (40) (inflow u_p, blade speed c_p) and its hypotenuse, without the angle or a
+    /// division: sin eps = u_p / V and cos eps = c_p / V, so the four-quadrant form is
+    /// a polynomial in u_p and c_p. 0 <= eps < limit (the first-quadrant fit) is
+    /// u_p >= 0 and c_p > V cos limit, since cos decreases on [0, pi]. It agrees with
+    /// [`PropellerCurve::value`] times V^2 except within rounding of the limit.
+    pub fn times_speed_squared(&self, inflow: f64, blade_speed: f64, speed: f64) -> f64 {
+        if inflow >= 0.0 && blade_speed > speed * self.cos_low_eps_limit {
+            (self.constant * speed + self.cos_eps * blade_speed + self.sin_eps * inflow) * speed
+        } else {
+            self.cos_abs_cos * blade_speed * blade_speed.abs()
+                + self.sin_abs_sin * inflow * inflow.abs()
+        }
     }
 
     fn form(&self, first_quadrant_fit: bool, sin: f64, cos: f64) -> f64 {
@@ -124,18 +131,17 @@ impl Propeller {
     ) -> PropellerState {
         let inflow = (1.0 - wake_fraction) * u_m_s;
         let blade_speed = 0.7 * PI * shaft_rate_rps * self.diameter_m;
-        let speed_squared = inflow * inflow + blade_speed * blade_speed;
-        // sin eps and cos eps from the sides of the velocity triangle; at rest the
-        // dynamic pressure is 0 and any finite pair will do.
-        let (sin, cos) = if speed_squared > 0.0 {
-            let speed = speed_squared.sqrt();
-            (inflow / speed, blade_speed / speed)
-        } else {
-            (0.0, 1.0)
-        };
-        let dynamic = 0.5 * water_density_kg_m3 * self.disk_area_m2() * speed_squared;
-        let thrust = self.thrust_coefficient.value_at(sin, cos) * dynamic;
-        let torque = self.torque_coefficient.value_at(sin, cos) * dynamic * self.diameter_m;
+        let speed = (inflow * inflow + blade_speed * blade_speed).sqrt();
+        let pressure_area = 0.5 * water_density_kg_m3 * self.disk_area_m2();
+        let thrust = self
+            .thrust_coefficient
+            .times_speed_squared(inflow, blade_speed, speed)
+            * pressure_area;
+        let torque = self
+            .torque_coefficient
+            .times_speed_squared(inflow, blade_speed, speed)
+            * pressure_area
+            * self.diameter_m;
         let (y_per_t, n_per_t_bis) = if thrust >= 0.0 {
             (
                 self.side_force_per_thrust_ahead,
@@ -213,21 +219,28 @@ mod tests {
     }
 
     #[test]
-    fn the_branch_from_sine_and_cosine_matches_the_angle() {
+    fn the_form_from_the_velocity_triangle_matches_the_angle() {
         let p = tanker();
         for curve in [p.thrust_coefficient, p.torque_coefficient] {
-            for i in -3600..=3600 {
-                let eps = (i as f64 * 0.05).to_radians();
-                let (sin, cos) = eps.sin_cos();
-                assert_eq!(curve.value_at(sin, cos), curve.value(eps), "eps {eps}");
-            }
-            // Just inside and outside the fit's range.
             let limit = curve.low_eps_limit_rad;
-            for eps in [1e-9, -1e-9, limit - 1e-9, limit + 1e-9] {
-                let (sin, cos) = eps.sin_cos();
-                assert_eq!(curve.value_at(sin, cos), curve.value(eps), "eps {eps}");
+            let angles = (-3600..=3600)
+                .map(|i| (i as f64 * 0.05).to_radians())
+                .filter(|eps| (eps - limit).abs() > 1e-12)
+                .chain([1e-9, -1e-9, limit - 1e-9, limit + 1e-9]);
+            for eps in angles {
+                // A triangle of hypotenuse 7 m/s at angle eps.
+                let speed = 7.0;
+                let (inflow, blade) = (speed * eps.sin(), speed * eps.cos());
+                let ours = curve.times_speed_squared(inflow, blade, inflow.hypot(blade));
+                let expected = curve.value(eps) * speed * speed;
+                assert!(
+                    (ours - expected).abs() < 1e-13 * speed * speed,
+                    "eps {eps}: {ours} vs {expected}"
+                );
             }
         }
+        // At rest every form gives 0.
+        assert_eq!(p.thrust_coefficient.times_speed_squared(0.0, 0.0, 0.0), 0.0);
     }
 
     #[test]
