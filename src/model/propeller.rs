@@ -15,25 +15,48 @@ pub struct PropellerCurve {
     pub sin_eps: f64,
     pub cos_abs_cos: f64,
     pub sin_abs_sin: f64,
+    /// cos of the limit, so that the branch is chosen from cos eps without an angle.
+    cos_low_eps_limit: f64,
 }
 
 impl PropellerCurve {
     /// From the file's values, divided by `scale` (10 for the printed 10 C_Q*).
     pub fn from_file(file: &PropellerCurveFile, scale: f64) -> Self {
+        let low_eps_limit_rad = file.low_eps_limit_deg.to_radians();
         Self {
-            low_eps_limit_rad: file.low_eps_limit_deg.to_radians(),
+            low_eps_limit_rad,
             constant: file.r#const / scale,
             cos_eps: file.cos_eps / scale,
             sin_eps: file.sin_eps / scale,
             cos_abs_cos: file.cos_abs_cos / scale,
             sin_abs_sin: file.sin_abs_sin / scale,
+            cos_low_eps_limit: low_eps_limit_rad.cos(),
         }
     }
 
     /// The coefficient at advance angle eps in (-pi, pi].
     pub fn value(&self, eps_rad: f64) -> f64 {
         let (sin, cos) = eps_rad.sin_cos();
-        if (0.0..self.low_eps_limit_rad).contains(&eps_rad) {
+        self.form((0.0..self.low_eps_limit_rad).contains(&eps_rad), sin, cos)
+    }
+
+    /// The coefficient times u_p^2 + c_p^2, from the sides of the velocity triangle of
+    /// Eq. (40) (inflow u_p, blade speed c_p) and its hypotenuse, without the angle or a
+    /// division: sin eps = u_p / V and cos eps = c_p / V, so the four-quadrant form is
+    /// a polynomial in u_p and c_p. 0 <= eps < limit (the first-quadrant fit) is
+    /// u_p >= 0 and c_p > V cos limit, since cos decreases on [0, pi]. It agrees with
+    /// [`PropellerCurve::value`] times V^2 except within rounding of the limit.
+    pub fn times_speed_squared(&self, inflow: f64, blade_speed: f64, speed: f64) -> f64 {
+        if inflow >= 0.0 && blade_speed > speed * self.cos_low_eps_limit {
+            (self.constant * speed + self.cos_eps * blade_speed + self.sin_eps * inflow) * speed
+        } else {
+            self.cos_abs_cos * blade_speed * blade_speed.abs()
+                + self.sin_abs_sin * inflow * inflow.abs()
+        }
+    }
+
+    fn form(&self, first_quadrant_fit: bool, sin: f64, cos: f64) -> f64 {
+        if first_quadrant_fit {
             self.constant + self.cos_eps * cos + self.sin_eps * sin
         } else {
             self.cos_abs_cos * cos * cos.abs() + self.sin_abs_sin * sin * sin.abs()
@@ -66,14 +89,21 @@ pub struct Propeller {
 pub struct PropellerState {
     /// u_p = (1 - w) u, Eq. (45).
     pub inflow_m_s: f64,
-    /// eps of Eq. (40), in (-pi, pi].
-    pub advance_angle_rad: f64,
+    /// c_p = 0.7 pi n D of Eq. (40), the blade speed at 0.7 R.
+    pub blade_speed_m_s: f64,
     /// Thrust T of one propeller, Eq. (41).
     pub thrust_n: f64,
     /// Torque Q of one propeller, the load on its shaft in Eq. (7).
     pub torque_n_m: f64,
     /// X_P, Y_P, N_P of Eqs. (45)-(46), summed over the propellers.
     pub force: Force3,
+}
+
+impl PropellerState {
+    /// eps of Eq. (40), in (-pi, pi].
+    pub fn advance_angle_rad(&self) -> f64 {
+        self.inflow_m_s.atan2(self.blade_speed_m_s)
+    }
 }
 
 impl From<&PropellerFile> for Propeller {
@@ -99,6 +129,7 @@ impl Propeller {
     }
 
     /// Thrust, torque and forces at surge speed u and shaft rate n, Eqs. (40)-(46).
+    #[inline]
     pub fn evaluate(
         &self,
         u_m_s: f64,
@@ -110,13 +141,17 @@ impl Propeller {
     ) -> PropellerState {
         let inflow = (1.0 - wake_fraction) * u_m_s;
         let blade_speed = 0.7 * PI * shaft_rate_rps * self.diameter_m;
-        let eps = inflow.atan2(blade_speed);
-        let dynamic = 0.5
-            * water_density_kg_m3
-            * self.disk_area_m2()
-            * (inflow * inflow + blade_speed * blade_speed);
-        let thrust = self.thrust_coefficient.value(eps) * dynamic;
-        let torque = self.torque_coefficient.value(eps) * dynamic * self.diameter_m;
+        let speed = (inflow * inflow + blade_speed * blade_speed).sqrt();
+        let pressure_area = 0.5 * water_density_kg_m3 * self.disk_area_m2();
+        let thrust = self
+            .thrust_coefficient
+            .times_speed_squared(inflow, blade_speed, speed)
+            * pressure_area;
+        let torque = self
+            .torque_coefficient
+            .times_speed_squared(inflow, blade_speed, speed)
+            * pressure_area
+            * self.diameter_m;
         let total_thrust = f64::from(self.count) * thrust;
         let (y_per_t, n_per_t_bis) = if self.symmetric_pair {
             (0.0, 0.0)
@@ -133,7 +168,7 @@ impl Propeller {
         };
         PropellerState {
             inflow_m_s: inflow,
-            advance_angle_rad: eps,
+            blade_speed_m_s: blade_speed,
             thrust_n: thrust,
             torque_n_m: torque,
             force: Force3::new(
@@ -196,6 +231,31 @@ mod tests {
         assert!((ct(-90.0) - 0.671).abs() < 1e-12);
         let cq = p.torque_coefficient.value(0.0);
         assert!((cq - (1.378 - 1.171) / 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_form_from_the_velocity_triangle_matches_the_angle() {
+        let p = tanker();
+        for curve in [p.thrust_coefficient, p.torque_coefficient] {
+            let limit = curve.low_eps_limit_rad;
+            let angles = (-3600..=3600)
+                .map(|i| (i as f64 * 0.05).to_radians())
+                .filter(|eps| (eps - limit).abs() > 1e-12)
+                .chain([1e-9, -1e-9, limit - 1e-9, limit + 1e-9]);
+            for eps in angles {
+                // A triangle of hypotenuse 7 m/s at angle eps.
+                let speed = 7.0;
+                let (inflow, blade) = (speed * eps.sin(), speed * eps.cos());
+                let ours = curve.times_speed_squared(inflow, blade, inflow.hypot(blade));
+                let expected = curve.value(eps) * speed * speed;
+                assert!(
+                    (ours - expected).abs() < 1e-13 * speed * speed,
+                    "eps {eps}: {ours} vs {expected}"
+                );
+            }
+        }
+        // At rest every form gives 0.
+        assert_eq!(p.thrust_coefficient.times_speed_squared(0.0, 0.0, 0.0), 0.0);
     }
 
     #[test]
