@@ -197,13 +197,25 @@ pub fn perturbed_values(coefficient: &Coefficient, value: f64, percent: f64) -> 
     }
 }
 
-/// Simulates `file` and reads the characteristic `name` from its run.
+/// Simulates `file` and reads the characteristic `name` from its run; an error says
+/// why the ship is invalid, why the run failed, or that it never reached `name`.
 pub fn characteristic_of(
     file: &ShipFile,
     condition: Condition,
     maneuver: &Maneuver,
     name: &'static str,
 ) -> Result<f64, String> {
+    reached(file, condition, maneuver, name)?
+        .ok_or_else(|| format!("the run does not reach {name}"))
+}
+
+/// [`characteristic_of`] with "not reached" as None.
+fn reached(
+    file: &ShipFile,
+    condition: Condition,
+    maneuver: &Maneuver,
+    name: &'static str,
+) -> Result<Option<f64>, String> {
     validate(file).map_err(|violations| match violations.first() {
         Some(first) => format!("invalid ship: {first}"),
         None => "invalid ship".to_string(),
@@ -211,13 +223,12 @@ pub fn characteristic_of(
     let ship = Ship::from_file(file);
     let setup = RunSetup::new(&ship, condition, maneuver.clone());
     let run = simulate(&ship, &setup).map_err(|e| e.to_string())?;
-    Characteristics::of(&run)
+    Ok(Characteristics::of(&run)
         .columns()
         .into_iter()
         .find(|(column, _)| *column == name)
         .and_then(|(_, value)| value)
-        .filter(|v| v.is_finite())
-        .ok_or_else(|| format!("the run does not reach {name}"))
+        .filter(|v| v.is_finite()))
 }
 
 /// Runs the sweep of `spec` over every coefficient of `file`: the base run first, then
@@ -240,13 +251,9 @@ pub fn sweep(
     }
     let coefficients = catalogue(file);
     let total = 1 + 2 * coefficients.len();
-    let base = characteristic_of(file, spec.condition, &spec.maneuver, name).map_err(|e| {
-        if e.ends_with(name) {
-            SensitivityError::BaseNotReached(name)
-        } else {
-            SensitivityError::BaseRun(e)
-        }
-    })?;
+    let base = reached(file, spec.condition, &spec.maneuver, name)
+        .map_err(SensitivityError::BaseRun)?
+        .ok_or(SensitivityError::BaseNotReached(name))?;
     if base == 0.0 {
         return Err(SensitivityError::BaseZero(name));
     }
@@ -411,5 +418,27 @@ mod tests {
             sweep(&file, &orders, &never).map(|_| ()),
             Err(SensitivityError::NoCharacteristics)
         );
+    }
+
+    #[test]
+    fn a_base_run_without_the_characteristic_stops_the_sweep() {
+        // No rudder, no turn: the tactical diameter is never reached.
+        let spec = SweepSpec {
+            condition: Condition::Csrs,
+            maneuver: maneuver("turning:0"),
+            characteristic: "tactical diameter".into(),
+            percent: 10.0,
+        };
+        let never = |_: usize, _: usize| panic!("no progress expected");
+        assert_eq!(
+            sweep(&tanker(), &spec, &never).map(|_| ()),
+            Err(SensitivityError::BaseNotReached("tactical_diameter_m"))
+        );
+        let mut invalid = tanker();
+        invalid.rudder.k_LR = -1.0;
+        let Err(SensitivityError::InvalidShip(message)) = sweep(&invalid, &spec, &never) else {
+            panic!("an invalid ship was swept");
+        };
+        assert!(message.contains("rudder.k_LR"), "{message}");
     }
 }

@@ -344,3 +344,152 @@ mod plot {
         );
     }
 }
+
+mod sensitivity {
+    use super::*;
+
+    const ZIGZAG: [&str; 7] = [
+        "sensitivity",
+        "--condition",
+        "csrs",
+        "--maneuver",
+        "zigzag:20/20",
+        "--characteristic",
+        "alpha_01_deg",
+    ];
+
+    #[test]
+    fn writes_a_csv_row_per_coefficient() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("sweep.csv");
+        let mut args = ZIGZAG.to_vec();
+        args.extend(["--percent", "5", "--csv", path.to_str().unwrap()]);
+        let (code, stdout, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        // Not a terminal: no progress bar.
+        assert!(stderr.is_empty(), "{stderr}");
+        assert!(
+            stdout.starts_with("HSVA tanker (model 2507), CSRS, zigzag:20/20: first overshoot")
+        );
+        let mut reader = csv::Reader::from_path(&path).unwrap();
+        let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+        assert_eq!(
+            header,
+            [
+                "key",
+                "symbol",
+                "group",
+                "base_value",
+                "value_minus",
+                "value_plus",
+                "alpha_01_deg_minus",
+                "alpha_01_deg_plus",
+                "change_minus_percent",
+                "change_plus_percent",
+                "error"
+            ]
+        );
+        let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+        let file = quadrant::ship::io::bundled_tanker().unwrap();
+        assert_eq!(rows.len(), quadrant::coefficients::catalogue(&file).len());
+        let k_lr = rows.iter().find(|r| &r[0] == "rudder.k_LR").unwrap();
+        assert_eq!((&k_lr[1], &k_lr[2]), ("k_LR", "Rudder and interaction"));
+        let number = |text: &str| text.parse::<f64>().unwrap();
+        assert_eq!(number(&k_lr[3]), file.rudder.k_LR);
+        assert!((number(&k_lr[5]) - 1.05 * file.rudder.k_LR).abs() < 1e-12);
+        // The change in % follows from the characteristic columns; the base is
+        // Table 4's 7.6 deg.
+        let (minus, change) = (number(&k_lr[6]), number(&k_lr[8]));
+        let base = minus / (1.0 + change / 100.0);
+        assert!((base - 7.6).abs() < 0.3, "{base}");
+        assert_eq!(&k_lr[10], "");
+        // A zero drag coefficient cannot go negative: that side is empty, with why.
+        let drag = rows
+            .iter()
+            .find(|r| &r[0] == "rudder.table.C_DR0[0]")
+            .unwrap();
+        assert_eq!(&drag[6], "");
+        assert!(
+            drag[10].starts_with("at -5 %: invalid ship"),
+            "{:?}",
+            &drag[10]
+        );
+        assert!(!drag[7].is_empty());
+    }
+
+    #[test]
+    fn errors_are_one_line() {
+        let mut unknown = ZIGZAG.to_vec();
+        unknown[6] = "tactical_diameter_m";
+        assert_one_line_error(&unknown, "unknown characteristic `tactical_diameter_m`");
+        assert_one_line_error(&unknown, "valid: T_a_s, T_b1_s");
+        assert_one_line_error(&unknown, "alpha_01_deg");
+        for percent in ["0", "150", "-5", "ten"] {
+            let mut args = ZIGZAG.to_vec();
+            args.extend(["--percent", percent]);
+            assert_one_line_error(&args, "is not a percentage above 0 and below 100");
+        }
+        let orders = [
+            "sensitivity",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:assets/orders/turn_then_stop.toml",
+            "--characteristic",
+            "head_reach_m",
+        ];
+        assert_one_line_error(&orders, "no characteristics to sweep");
+        let mut missing = ZIGZAG.to_vec();
+        missing.truncate(5);
+        assert_one_line_error(&missing, "--characteristic");
+    }
+
+    #[cfg(feature = "plot")]
+    #[test]
+    fn exports_the_tornado_chart() {
+        let dir = tempfile::tempdir().unwrap();
+        let png = dir.path().join("tornado.png");
+        let svg = dir.path().join("tornado.svg");
+        let mut args = ZIGZAG.to_vec();
+        args.extend([
+            "--png",
+            png.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+            "--size",
+            "900x600",
+            "--bars",
+            "8",
+        ]);
+        let (code, _, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        let image = quadrant::plot::png_export::decode_png(&std::fs::read(&png).unwrap()).unwrap();
+        assert_eq!((image.width, image.height), (900, 600));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let document = roxmltree::Document::parse(&text).unwrap();
+        let labels: Vec<&str> = document
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| n.text())
+            .collect();
+        assert!(labels.contains(&"L_pp  (Dimensions)"), "{labels:?}");
+        assert!(
+            labels
+                .iter()
+                .any(|l| l.starts_with("Sensitivity of the first overshoot"))
+        );
+        assert!(
+            labels.iter().any(|l| l.contains("the largest 8 of")),
+            "{labels:?}"
+        );
+    }
+
+    #[cfg(not(feature = "plot"))]
+    #[test]
+    fn charts_need_the_plot_feature() {
+        let mut args = ZIGZAG.to_vec();
+        args.extend(["--png", "never.png"]);
+        assert_one_line_error(&args, "need the `plot` feature");
+        assert!(!std::path::Path::new("never.png").exists());
+    }
+}

@@ -663,15 +663,7 @@ mod tests {
         let back = p.to_data(p.to_px([37.0, 0.25]));
         assert!((back[0] - 37.0).abs() < 1e-9 && (back[1] - 0.25).abs() < 1e-9);
         // Axis labels and tick labels are real text items.
-        let texts: Vec<&str> = layout
-            .scene
-            .items
-            .iter()
-            .filter_map(|i| match i {
-                Item::Text { text, .. } => Some(text.as_str()),
-                _ => None,
-            })
-            .collect();
+        let texts = layout.scene.texts();
         for expected in ["test", "sine", "t (s)", "y (m)", "sin", "-0.4", "100"] {
             assert!(
                 texts.contains(&expected),

@@ -43,3 +43,16 @@ pub struct Scene {
     pub background: Color,
     pub items: Vec<Item>,
 }
+
+impl Scene {
+    /// Every text item's string, in drawing order.
+    pub fn texts(&self) -> Vec<&str> {
+        self.items
+            .iter()
+            .filter_map(|item| match item {
+                Item::Text { text, .. } => Some(text.as_str()),
+                _ => None,
+            })
+            .collect()
+    }
+}

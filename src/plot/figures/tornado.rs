@@ -160,7 +160,7 @@ fn caption(sweep: &Sweep, count: usize) -> String {
 pub fn row_at(sweep: &Sweep, bars: usize, point: [f64; 2]) -> Option<&SensitivityRow> {
     let rows = shown(sweep, bars.max(1));
     let from_top = rows.len() as f64 + 0.5 - point[1];
-    if !(from_top >= 0.0) {
+    if from_top.is_nan() || from_top < 0.0 {
         return None;
     }
     rows.get(from_top as usize).copied()
@@ -172,7 +172,6 @@ mod tests {
     use crate::coefficients::Group;
     use crate::condition::Condition;
     use crate::plot::layout::layout;
-    use crate::plot::scene::Item;
     use crate::sensitivity::Side;
 
     fn row(symbol: &str, minus: Result<f64, String>, plus: Result<f64, String>) -> SensitivityRow {
@@ -265,15 +264,7 @@ mod tests {
     #[test]
     fn layout_labels_the_rows_with_their_symbols() {
         let placed = layout(&figure(&sweep(), "test ship", 20), 1200, 800);
-        let texts: Vec<&str> = placed
-            .scene
-            .items
-            .iter()
-            .filter_map(|i| match i {
-                Item::Text { text, .. } => Some(text.as_str()),
-                _ => None,
-            })
-            .collect();
+        let texts = placed.scene.texts();
         for expected in [
             "k_LR  (Rudder and interaction)",
             "L_WL  (Rudder and interaction)",
