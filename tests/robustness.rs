@@ -214,6 +214,20 @@ fn extreme(condition: Condition, speed_kn: f64, spec: &str, duration_s: f64) -> 
     }
 }
 
+/// The tanker under a schedule of orders (from `approach_kn`, or its own approach
+/// speed), checked finite throughout.
+fn run_orders(condition: Condition, text: &str, approach_kn: Option<f64>) -> ManeuverRun {
+    let ship = common::tanker();
+    let schedule = OrderSchedule::parse(text, ORIGIN).unwrap_or_else(|e| panic!("{e}"));
+    let mut setup = RunSetup::new(&ship, condition, Maneuver::Orders(schedule));
+    if let Some(speed_kn) = approach_kn {
+        setup.approach_speed_m_s = knots_to_m_s(speed_kn);
+    }
+    let run = simulate(&ship, &setup).unwrap_or_else(|e| panic!("{e}"));
+    assert_finite(&run).unwrap_or_else(|e| panic!("{e}"));
+    run
+}
+
 fn last(run: &ManeuverRun) -> quadrant::model::motion::ShipState {
     run.history
         .samples
@@ -275,7 +289,6 @@ fn the_propeller_stopped_leaves_the_ship_coasting_to_rest() {
 fn forty_degrees_of_helm_in_reverse_flow_stays_finite() {
     // Full astern until the ship makes sternway, then the helm from hard port to hard
     // starboard: the rudder meets flow from astern at the gear's 40 deg limit.
-    let ship = common::tanker();
     let text = "duration_s = 1800.0
 [[order]]
 time_s = 0.0
@@ -288,10 +301,7 @@ helm_deg = 40.0
 time_s = 1400.0
 helm_deg = -40.0
 ";
-    let schedule = OrderSchedule::parse(text, ORIGIN).unwrap_or_else(|e| panic!("{e}"));
-    let setup = RunSetup::new(&ship, Condition::Csrs, Maneuver::Orders(schedule));
-    let run = simulate(&ship, &setup).unwrap_or_else(|e| panic!("{e}"));
-    assert_finite(&run).unwrap_or_else(|e| panic!("{e}"));
+    let run = run_orders(Condition::Csrs, text, None);
     let at = |t: f64| {
         run.history
             .samples
