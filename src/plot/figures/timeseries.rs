@@ -194,8 +194,9 @@ mod tests {
                 "n (rpm)"
             ]
         );
+        // 60 s of an adaptive run: steps of a few seconds, sampled at least every 4 s.
         let n = run.history.samples.len();
-        assert!(n > 200);
+        assert!(n >= 15, "{n} samples");
         for (row, panel) in figure.panels.iter().enumerate() {
             assert_eq!(panel.x.label, "t (s)");
             assert_eq!(panel.series.len(), 2);
