@@ -84,21 +84,8 @@ impl SensitivityExplorer {
     /// Where on screen the bar of the row ranked `rank` (0 the largest effect) was
     /// drawn: the middle of its -p % bar, or of its +p % bar where that one is missing.
     pub fn bar_position(&self, rank: usize) -> Option<egui::Pos2> {
-        let sweep = self.sweep.as_ref()?;
-        let shown: Vec<_> = sweep
-            .rows
-            .iter()
-            .filter(|row| row.effect_percent(sweep.base).is_some())
-            .take(DEFAULT_BARS)
-            .collect();
-        let row = shown.get(rank)?;
-        let (change, offset) = match row.minus.change_percent(sweep.base) {
-            Some(change) => (change, 0.2),
-            None => (row.plus.change_percent(sweep.base)?, -0.2),
-        };
-        // Rows are one apart, the largest effect at the top (y = the number shown).
-        let y = (shown.len() - rank) as f64 + offset;
-        self.plot.to_screen(0, [0.5 * change, y])
+        let point = tornado::bar_point(self.sweep.as_ref()?, DEFAULT_BARS, rank)?;
+        self.plot.to_screen(0, point)
     }
 
     pub fn is_running(&self) -> bool {

@@ -166,6 +166,20 @@ pub fn row_at(sweep: &Sweep, bars: usize, point: [f64; 2]) -> Option<&Sensitivit
     rows.get(from_top as usize).copied()
 }
 
+/// The data point in the middle of the bar of the row ranked `rank` (0 the largest
+/// effect) in the chart built by [`figure`] with the same `bars`: its -p % bar, or its
+/// +p % bar where the other is missing. [`row_at`] maps it back to the row.
+pub fn bar_point(sweep: &Sweep, bars: usize, rank: usize) -> Option<[f64; 2]> {
+    let rows = shown(sweep, bars.max(1));
+    let row = rows.get(rank)?;
+    let y = row_y(rank, rows.len());
+    let middle = 0.5 * (BAR_GAP + BAR_HEIGHT);
+    match row.minus.change_percent(sweep.base) {
+        Some(change) => Some([0.5 * change, y + middle]),
+        None => Some([0.5 * row.plus.change_percent(sweep.base)?, y - middle]),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -245,6 +259,19 @@ mod tests {
             "unperturbed 200.0000 m; each coefficient moved by ±10 %; the largest 2 of 4 effects; \
              the other 1 change it by at most 0.500 %; 1 not computable; 1 with one side not computable"
         );
+    }
+
+    #[test]
+    fn the_middle_of_a_bar_finds_its_row_again() {
+        let sweep = sweep();
+        for (rank, key) in ["key.k_LR", "key.X_vv''", "key.L_WL"]
+            .into_iter()
+            .enumerate()
+        {
+            let point = bar_point(&sweep, 20, rank).unwrap();
+            assert_eq!(row_at(&sweep, 20, point).map(|r| r.key.as_str()), Some(key));
+        }
+        assert_eq!(bar_point(&sweep, 20, 3), None);
     }
 
     #[test]
