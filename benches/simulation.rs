@@ -9,7 +9,7 @@ use quadrant::maneuver::{Maneuver, RunSetup, simulate};
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceInputs, evaluate};
 use quadrant::ship::io::parse_ship_file;
-use quadrant::ship::{Scale, Ship};
+use quadrant::model::ship::{Scale, Ship};
 use quadrant::validate::{ReferenceTables, validate};
 
 fn tanker() -> Ship {

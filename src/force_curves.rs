@@ -15,7 +15,7 @@
 use std::f64::consts::PI;
 
 use crate::model::{Force3, Velocity};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 
 /// Step of the angle grids of Figs. 5, 6, 7, 9 and 10.
 pub const ANGLE_STEP_DEG: f64 = 1.0;
@@ -537,8 +537,9 @@ mod tests {
     }
 
     #[test]
-    fn fig5_moderate_drift_matches_model_md() {
-        // MODEL.md Sect. 7: near beta = 30-60 deg, Y' total about 0.25-0.51, N' about 0.05.
+    fn fig5_moderate_drift_matches_the_paper() {
+        // As the paper's Fig. 5 shows (docs/figures.md): near beta = 30-60 deg, the total
+        // Y' is about 0.25-0.51 and N' about 0.05.
         let curves = pure_drift(&tanker());
         for beta in [30.0, 45.0, 60.0] {
             let p = at(&curves, beta);

@@ -9,7 +9,7 @@ use crate::condition::Condition;
 use crate::model::Velocity;
 use crate::model::forces::{self, ForceInputs};
 use crate::roots::find_root;
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SelfPropulsionPoint {

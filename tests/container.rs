@@ -18,7 +18,7 @@ use quadrant::model::forces::{ForceInputs, evaluate};
 use quadrant::self_propulsion::self_propulsion_point;
 use quadrant::ship::file::ShipFile;
 use quadrant::ship::io::{BUNDLED_CONTAINER, BUNDLED_SHIPS, bundled_ship, load_ship_file};
-use quadrant::ship::{Scale, Ship};
+use quadrant::model::ship::{Scale, Ship};
 use quadrant::simulation::history::Component;
 use quadrant::units::{knots_to_m_s, rps_to_rpm};
 

@@ -10,7 +10,7 @@ use quadrant::condition::Condition;
 use quadrant::maneuver::crashback::Crashback;
 use quadrant::maneuver::turning::Turning;
 use quadrant::maneuver::{Maneuver, RunSetup, simulate};
-use quadrant::ship::Ship;
+use quadrant::model::ship::Ship;
 
 fn crashback(ship: &Ship, rudder_deg: f64) -> CrashbackCharacteristics {
     let maneuver = Maneuver::Crashback(Crashback {

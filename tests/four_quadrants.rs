@@ -7,7 +7,7 @@ use proptest::prelude::*;
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceBreakdown, ForceInputs, evaluate};
 use quadrant::model::motion::{Controls, ShaftDrive, ShipState, derivative};
-use quadrant::ship::{Scale, Ship};
+use quadrant::model::ship::{Scale, Ship};
 
 fn symmetric_tanker() -> Ship {
     let mut file = common::tanker_file();
@@ -135,7 +135,7 @@ fn forces_oppose_motion_in_each_quadrant() {
 
 #[test]
 fn pure_drift_at_ninety_degrees_is_cross_flow_alone() {
-    // MODEL.md §7: at beta = 90 deg the hull's Y' is a0 + a8/9 = 0.565.
+    // docs/model.md §6: at beta = 90 deg the hull's Y' is a0 + a8/9 = 0.565.
     let ship = common::tanker();
     let speed = 2.0;
     let b = evaluate(&ship, Scale::Ship, &inputs(0.0, -speed, 0.0, 0.0, 0.0));

@@ -1,4 +1,4 @@
-//! Self-propulsion points of the tanker at 15 kn (MODEL.md §5).
+//! Self-propulsion points of the tanker at 15 kn (docs/model.md §12).
 
 mod common;
 

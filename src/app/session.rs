@@ -12,7 +12,7 @@ use crate::maneuver::crashback::Crashback;
 use crate::maneuver::turning::Turning;
 use crate::maneuver::zigzag::Zigzag;
 use crate::maneuver::{Maneuver, ManeuverRun, OrderSchedule, RunSetup};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::ship::file::ShipFile;
 use crate::ship::io::load_ship_file;
 use crate::ship::validate::validate;

@@ -5,7 +5,7 @@ use crate::maneuver::ManeuverRun;
 use crate::plot::color::Color;
 use crate::plot::figure::{Dash, Figure};
 use crate::plot::figures::{FigureName, LabelledRun, build};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum View {

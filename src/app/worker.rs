@@ -8,7 +8,7 @@ use std::thread;
 use std::time::Duration;
 
 use crate::maneuver::{ManeuverRun, RunSetup, simulate};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 
 /// Which of the two runs a result belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

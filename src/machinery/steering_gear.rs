@@ -1,23 +1,11 @@
 //! Steering gear (Sect. 2.3): the rudder follows the helm at the gear's maximum rate,
 //! never past the maximum angle, starting a time lag T_L after the order.
 
-use crate::ship::file::SteeringGearFile;
-
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteeringGear {
     pub max_angle_rad: f64,
     pub max_rate_rad_s: f64,
     pub time_lag_s: f64,
-}
-
-impl From<&SteeringGearFile> for SteeringGear {
-    fn from(file: &SteeringGearFile) -> Self {
-        Self {
-            max_angle_rad: file.max_angle_deg.to_radians(),
-            max_rate_rad_s: file.max_rate_deg_s.to_radians(),
-            time_lag_s: file.T_L_s,
-        }
-    }
 }
 
 /// One sweep of the rudder from where it was toward the ordered angle.

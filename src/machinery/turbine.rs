@@ -2,8 +2,6 @@
 
 use std::f64::consts::PI;
 
-use crate::ship::file::TurbineFile;
-use crate::units::rpm_to_rps;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Turbine {
@@ -17,22 +15,6 @@ pub struct Turbine {
     pub b_f: f64,
     pub a_b: f64,
     pub b_b: f64,
-}
-
-impl From<&TurbineFile> for Turbine {
-    fn from(file: &TurbineFile) -> Self {
-        Self {
-            rated_power_w: file.P_rated_kW * 1e3,
-            rated_rate_rps: rpm_to_rps(file.n_rated_rpm),
-            shaft_inertia_kg_m2: file.I_EP_t_m2 * 1e3,
-            a: file.a,
-            b: file.b,
-            a_f: file.A_f,
-            b_f: file.B_f,
-            a_b: file.A_b,
-            b_b: file.B_b,
-        }
-    }
 }
 
 impl Turbine {

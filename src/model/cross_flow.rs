@@ -6,7 +6,6 @@
 //! side of that point is a polynomial integrated exactly.
 
 use super::{Force3, HullGeometry, Velocity};
-use crate::ship::file::CrossFlowFile;
 use crate::units::sign_or_plus;
 
 /// Exponents of the terms of C(x) = a0 + a7 (x/l)^7 + a8 (x/l)^8 + a9 (x/l)^9.
@@ -16,14 +15,6 @@ pub const TERM_EXPONENTS: [i32; 4] = [0, 7, 8, 9];
 pub struct CrossFlow {
     /// a0, a7, a8, a9 in the order of [`TERM_EXPONENTS`].
     pub coefficients: [f64; 4],
-}
-
-impl From<&CrossFlowFile> for CrossFlow {
-    fn from(file: &CrossFlowFile) -> Self {
-        Self {
-            coefficients: [file.a0, file.a7, file.a8, file.a9],
-        }
-    }
 }
 
 impl CrossFlow {

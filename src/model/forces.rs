@@ -3,7 +3,7 @@
 use super::propeller::PropellerState;
 use super::rudder::{PropellerWash, RudderState};
 use super::{Force3, Velocity};
-use crate::ship::{Scale, Ship};
+use crate::model::ship::{Scale, Ship};
 
 /// The instantaneous inputs of the force model.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

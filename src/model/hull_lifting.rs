@@ -1,14 +1,11 @@
 //! Hull lifting forces, Eqs. (29)-(31): the hull as a low-aspect-ratio wing whose
 //! effective angle of attack combines drift and yaw (Eq. (28)).
 
-use serde::{Deserialize, Serialize};
-
 use super::{Force3, HullGeometry, Velocity};
 use crate::units::sign_or_plus;
 
-/// The parameters of Eqs. (29)-(31); dimensionless, so the ship file stores them as is.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The parameters of Eqs. (29)-(31), all dimensionless.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HullLifting {
     pub c: f64,
     pub c_prime: f64,

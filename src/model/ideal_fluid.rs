@@ -1,7 +1,6 @@
 //! Ideal-fluid (added mass) forces, Eqs. (18)-(20).
 
 use super::{Acceleration, Force3, Velocity};
-use crate::ship::file::IdealFluidFile;
 
 /// Dimensional added-mass derivatives (the bis values of Table 3 times m, m L, ...).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,20 +16,6 @@ pub struct IdealFluid {
 }
 
 impl IdealFluid {
-    /// Dimensional values from the bis system: mass unit m, length unit L.
-    pub fn from_bis(file: &IdealFluidFile, mass_kg: f64, length_m: f64) -> Self {
-        Self {
-            x_ud_kg: file.X_ud_bis * mass_kg,
-            x_vr_kg: file.X_vr_bis * mass_kg,
-            x_rr_kg_m: file.X_rr_bis * mass_kg * length_m,
-            x_vv_kg_per_m: file.X_vv_bis * mass_kg / length_m,
-            y_vd_kg: file.Y_vd_bis * mass_kg,
-            y_rd_kg_m: file.Y_rd_bis * mass_kg * length_m,
-            n_vd_kg_m: file.N_vd_bis * mass_kg * length_m,
-            n_rd_kg_m2: file.N_rd_bis * mass_kg * length_m * length_m,
-        }
-    }
-
     /// The velocity terms of Eqs. (18)-(20): X_vr v r + X_rr r^2 + X_vv v^2, X_ud u r,
     /// N_vd u r + (Y_vd - X_ud) u v (the last one is the Munk moment).
     pub fn velocity_forces(&self, velocity: Velocity) -> Force3 {
@@ -65,26 +50,18 @@ impl IdealFluid {
 mod tests {
     use super::*;
 
+    /// The tanker's bis values of Table 3 at m = 2 kg and L = 10 m.
     fn tanker_like() -> IdealFluid {
-        let file = IdealFluidFile {
-            X_ud_bis: -0.0737,
-            X_vr_bis: 0.6482,
-            X_rr_bis: 0.0423,
-            X_vv_bis: -0.0261,
-            Y_vd_bis: -0.781,
-            Y_rd_bis: -0.0488,
-            N_rd_bis: -0.0394,
-            N_vd_bis: -0.0357,
-        };
-        IdealFluid::from_bis(&file, 2.0, 10.0)
-    }
-
-    #[test]
-    fn bis_scaling_uses_mass_and_length() {
-        let f = tanker_like();
-        assert!((f.x_rr_kg_m - 0.0423 * 2.0 * 10.0).abs() < 1e-12);
-        assert!((f.x_vv_kg_per_m - (-0.0261 * 2.0 / 10.0)).abs() < 1e-12);
-        assert!((f.n_rd_kg_m2 - (-0.0394 * 2.0 * 100.0)).abs() < 1e-12);
+        IdealFluid {
+            x_ud_kg: -0.0737 * 2.0,
+            x_vr_kg: 0.6482 * 2.0,
+            x_rr_kg_m: 0.0423 * 2.0 * 10.0,
+            x_vv_kg_per_m: -0.0261 * 2.0 / 10.0,
+            y_vd_kg: -0.781 * 2.0,
+            y_rd_kg_m: -0.0488 * 2.0 * 10.0,
+            n_vd_kg_m: -0.0357 * 2.0 * 10.0,
+            n_rd_kg_m2: -0.0394 * 2.0 * 100.0,
+        }
     }
 
     #[test]

@@ -10,6 +10,7 @@ pub mod motion;
 pub mod propeller;
 pub mod resistance;
 pub mod rudder;
+pub mod ship;
 
 use std::ops::{Add, AddAssign};
 

@@ -2,7 +2,7 @@
 
 use super::forces::{self, ForceBreakdown, ForceInputs};
 use super::{Acceleration, Velocity};
-use crate::ship::{Scale, Ship};
+use crate::model::ship::{Scale, Ship};
 
 /// The state vector: position and heading in earth axes, body velocities, shaft rate.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -20,28 +20,41 @@ pub struct ShipState {
 /// Number of components of [`ShipState`].
 pub const STATE_LEN: usize = 7;
 
+/// The state's components by name: their indices in [`ShipState::to_array`], which is
+/// the order the integrators work in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Component {
+    X0 = 0,
+    Y0 = 1,
+    Psi = 2,
+    U = 3,
+    V = 4,
+    R = 5,
+    ShaftRate = 6,
+}
+
 impl ShipState {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
-        [
-            self.x0_m,
-            self.y0_m,
-            self.psi_rad,
-            self.u_m_s,
-            self.v_m_s,
-            self.r_rad_s,
-            self.shaft_rate_rps,
-        ]
+        let mut a = [0.0; STATE_LEN];
+        a[Component::X0 as usize] = self.x0_m;
+        a[Component::Y0 as usize] = self.y0_m;
+        a[Component::Psi as usize] = self.psi_rad;
+        a[Component::U as usize] = self.u_m_s;
+        a[Component::V as usize] = self.v_m_s;
+        a[Component::R as usize] = self.r_rad_s;
+        a[Component::ShaftRate as usize] = self.shaft_rate_rps;
+        a
     }
 
     pub fn from_array(a: &[f64; STATE_LEN]) -> Self {
         Self {
-            x0_m: a[0],
-            y0_m: a[1],
-            psi_rad: a[2],
-            u_m_s: a[3],
-            v_m_s: a[4],
-            r_rad_s: a[5],
-            shaft_rate_rps: a[6],
+            x0_m: a[Component::X0 as usize],
+            y0_m: a[Component::Y0 as usize],
+            psi_rad: a[Component::Psi as usize],
+            u_m_s: a[Component::U as usize],
+            v_m_s: a[Component::V as usize],
+            r_rad_s: a[Component::R as usize],
+            shaft_rate_rps: a[Component::ShaftRate as usize],
         }
     }
 
@@ -152,15 +165,16 @@ pub fn derivative(ship: &Ship, scale: Scale, state: &ShipState, controls: &Contr
         }
     };
     let (sin_psi, cos_psi) = state.psi_rad.sin_cos();
-    out.rate = [
-        u * cos_psi - v * sin_psi, // (1)
-        u * sin_psi + v * cos_psi, // (2)
-        r,                         // (3)
-        u_dot,
-        v_dot,
-        r_dot,
-        shaft_dot, // (7)
-    ];
+    out.rate = ShipState {
+        x0_m: u * cos_psi - v * sin_psi, // (1)
+        y0_m: u * sin_psi + v * cos_psi, // (2)
+        psi_rad: r,                      // (3)
+        u_m_s: u_dot,
+        v_m_s: v_dot,
+        r_rad_s: r_dot,
+        shaft_rate_rps: shaft_dot, // (7)
+    }
+    .to_array();
     out.engine_torque_n_m = engine_torque;
     out
 }

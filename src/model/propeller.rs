@@ -3,7 +3,6 @@
 use std::f64::consts::PI;
 
 use super::Force3;
-use crate::ship::file::{PropellerCurveFile, PropellerFile};
 
 /// The composite approximation of Eqs. (43)-(44): a first-quadrant fit for small
 /// advance angles and a two-parameter four-quadrant form elsewhere.
@@ -20,16 +19,21 @@ pub struct PropellerCurve {
 }
 
 impl PropellerCurve {
-    /// From the file's values, divided by `scale` (10 for the printed 10 C_Q*).
-    pub fn from_file(file: &PropellerCurveFile, scale: f64) -> Self {
-        let low_eps_limit_rad = file.low_eps_limit_deg.to_radians();
+    /// The curve of Eqs. (43)-(44): the first-quadrant fit `constant + cos_eps cos eps +
+    /// sin_eps sin eps` for 0 <= eps < `low_eps_limit_rad`, and `cos_abs_cos cos eps |cos
+    /// eps| + sin_abs_sin sin eps |sin eps|` elsewhere.
+    pub fn new(
+        low_eps_limit_rad: f64,
+        [constant, cos_eps, sin_eps]: [f64; 3],
+        [cos_abs_cos, sin_abs_sin]: [f64; 2],
+    ) -> Self {
         Self {
             low_eps_limit_rad,
-            constant: file.r#const / scale,
-            cos_eps: file.cos_eps / scale,
-            sin_eps: file.sin_eps / scale,
-            cos_abs_cos: file.cos_abs_cos / scale,
-            sin_abs_sin: file.sin_abs_sin / scale,
+            constant,
+            cos_eps,
+            sin_eps,
+            cos_abs_cos,
+            sin_abs_sin,
             cos_low_eps_limit: low_eps_limit_rad.cos(),
         }
     }
@@ -106,22 +110,6 @@ impl PropellerState {
     }
 }
 
-impl From<&PropellerFile> for Propeller {
-    fn from(file: &PropellerFile) -> Self {
-        Self {
-            count: file.count,
-            symmetric_pair: file.rotation.is_symmetric_pair(),
-            diameter_m: file.D_m,
-            thrust_coefficient: PropellerCurve::from_file(&file.CT, 1.0),
-            torque_coefficient: PropellerCurve::from_file(&file.CQ_times_10, 10.0),
-            side_force_per_thrust_ahead: file.Y_PT_plus,
-            yaw_moment_per_thrust_ahead_bis: file.N_PT_plus_bis,
-            side_force_per_thrust_astern: file.Y_PT_minus,
-            yaw_moment_per_thrust_astern_bis: file.N_PT_minus_bis,
-        }
-    }
-}
-
 impl Propeller {
     /// Disk area A0 = pi D^2 / 4.
     pub fn disk_area_m2(&self) -> f64 {
@@ -185,28 +173,20 @@ mod tests {
     use super::*;
 
     fn tanker() -> Propeller {
-        let ct = PropellerCurveFile {
-            low_eps_limit_deg: 21.0,
-            r#const: -0.833,
-            cos_eps: 1.02,
-            sin_eps: -0.332,
-            cos_abs_cos: 0.099,
-            sin_abs_sin: -0.671,
-        };
-        let cq = PropellerCurveFile {
-            low_eps_limit_deg: 21.0,
-            r#const: -1.171,
-            cos_eps: 1.378,
-            sin_eps: -0.235,
-            cos_abs_cos: 0.158,
-            sin_abs_sin: -0.824,
-        };
+        let limit = 21f64.to_radians();
+        let ct = PropellerCurve::new(limit, [-0.833, 1.02, -0.332], [0.099, -0.671]);
+        // The table prints 10 C_Q*.
+        let cq = PropellerCurve::new(
+            limit,
+            [-0.1171, 0.1378, -0.0235],
+            [0.0158, -0.0824],
+        );
         Propeller {
             count: 1,
             symmetric_pair: false,
             diameter_m: 7.91,
-            thrust_coefficient: PropellerCurve::from_file(&ct, 1.0),
-            torque_coefficient: PropellerCurve::from_file(&cq, 10.0),
+            thrust_coefficient: ct,
+            torque_coefficient: cq,
             side_force_per_thrust_ahead: -0.03,
             yaw_moment_per_thrust_ahead_bis: 0.015,
             side_force_per_thrust_astern: 0.41,

@@ -1,22 +1,10 @@
 //! Hull resistance to pure surge, Eq. (38), as a cubic in the bis speed u'' = u/sqrt(gL).
 
-use crate::ship::file::ResistancePolynomialFile;
-
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Resistance {
     pub r_tu_bis: f64,
     pub r_tuabsu_bis: f64,
     pub r_tuuu_bis: f64,
-}
-
-impl From<&ResistancePolynomialFile> for Resistance {
-    fn from(file: &ResistancePolynomialFile) -> Self {
-        Self {
-            r_tu_bis: file.R_Tu_bis,
-            r_tuabsu_bis: file.R_Tuabsu_bis,
-            r_tuuu_bis: file.R_Tuuu_bis,
-        }
-    }
 }
 
 impl Resistance {

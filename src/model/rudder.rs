@@ -2,7 +2,6 @@
 
 use super::atan2::atan2;
 use super::{Force3, Velocity};
-use crate::ship::file::RudderFile;
 use crate::units::sign_or_plus;
 use std::f64::consts::PI;
 
@@ -71,32 +70,6 @@ pub struct Rudder {
     pub k_dr: f64,
     pub k_nr: f64,
     pub table: RudderTable,
-}
-
-impl Rudder {
-    pub fn from_file(file: &RudderFile, length_m: f64) -> Self {
-        Self {
-            area_m2: file.A_R_m2,
-            chord_m: file.chord_m,
-            in_slipstream: file.in_slipstream,
-            x_r_m: file.x_R_bis * length_m,
-            k_hr: file.k_HR,
-            k_pr: file.k_PR,
-            k_lr: file.k_LR,
-            k_dr: file.k_DR,
-            k_nr: file.k_NR,
-            table: RudderTable {
-                delta_e_rad: file
-                    .table
-                    .delta_e_deg
-                    .iter()
-                    .map(|d| d.to_radians())
-                    .collect(),
-                lift: file.table.C_LR0.clone(),
-                drag: file.table.C_DR0.clone(),
-            },
-        }
-    }
 }
 
 /// What the propeller hands to the rudder: its inflow, thrust and size.

@@ -1,10 +1,9 @@
 //! The ship file: every value of the paper's Tables 1 and 3, in the paper's symbols and
 //! printed units. This is the user-facing coefficient set (what sliders edit and files
-//! store); [`crate::ship::Ship`] is its SI counterpart used by the model.
+//! store); [`crate::model::ship::Ship`] is its SI counterpart used by the model, built
+//! in [`crate::ship::convert`].
 
 use serde::{Deserialize, Serialize};
-
-pub use crate::model::hull_lifting::HullLifting;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -16,7 +15,7 @@ pub struct ShipFile {
     pub dimensions: Dimensions,
     pub ideal_fluid: IdealFluidFile,
     /// Eqs. (29)-(31).
-    pub hull_lifting: HullLifting,
+    pub hull_lifting: HullLiftingFile,
     pub cross_flow: CrossFlowFile,
     pub resistance: ResistanceFile,
     pub wake: WakeFile,
@@ -40,6 +39,19 @@ pub struct Dimensions {
     /// Longitudinal centre of buoyancy, positive forward of midship.
     pub LCB_m: f64,
     pub kzz_m: f64,
+}
+
+/// The hull as a low-aspect-ratio wing, Eqs. (29)-(31); dimensionless.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullLiftingFile {
+    pub c: f64,
+    pub c_prime: f64,
+    pub d: f64,
+    pub d_prime: f64,
+    pub e: f64,
+    pub e_prime: f64,
+    pub k: f64,
 }
 
 /// Acceleration and velocity derivatives of Eqs. (18)-(20), bis system.

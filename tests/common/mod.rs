@@ -1,7 +1,7 @@
 //! Shared by the integration tests: the bundled tanker.
 #![allow(dead_code)]
 
-use quadrant::ship::Ship;
+use quadrant::model::ship::Ship;
 use quadrant::ship::file::ShipFile;
 use quadrant::ship::io::load_ship_file;
 

@@ -3,7 +3,7 @@
 
 use crate::force_curves;
 use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 
 use super::style;
 

@@ -16,7 +16,7 @@ use std::str::FromStr;
 
 use crate::maneuver::ManeuverRun;
 use crate::plot::figure::Figure;
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 pub use trajectory::HullOutline;
 
 /// A run with the text the legends show for it.

@@ -6,7 +6,7 @@ use crate::maneuver::{Maneuver, ManeuverRun, RunSetup};
 use crate::model::forces::ForceBreakdown;
 use crate::model::motion::{STATE_LEN, ShipState};
 use crate::self_propulsion::SelfPropulsionPoint;
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::ship::file::ShipFile;
 use crate::ship::io::load_ship_file;
 use crate::simulation::history::{History, Sample};

@@ -6,7 +6,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::simulation::history::{Component, History};
 
 use super::{LabelledRun, style};
