@@ -1,13 +1,13 @@
 //! Quadrant: the four-quadrant maneuvering model of Oltmann and Sharma (1984).
 //!
 //! The core (model, simulation, maneuvers, characteristics) depends on no GUI or GPU
-//! crate; front ends build on it.
+//! crate; front ends build on it. The command line is the binary's (`src/main.rs`),
+//! not the library's. `docs/architecture.md` lays out the layers.
 
 #[cfg(feature = "app")]
 pub mod app;
 pub mod atomic_write;
 pub mod characteristics;
-pub mod cli;
 pub mod coefficients;
 pub mod condition;
 pub mod force_curves;

@@ -1,9 +1,13 @@
+//! The `quadrant` command: the command line over the library (`src/cli/`).
+
+mod cli;
+
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
     #[cfg(feature = "plot")]
     quiet_mesa_device_select();
-    quadrant::cli::main()
+    cli::main()
 }
 
 /// Mesa's implicit Vulkan layer "device_select" connects to Wayland to find the default

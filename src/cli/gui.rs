@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use super::{ManeuverArg, parse_maneuver};
-use crate::app::views::View;
-use crate::app::{GuiOptions, run as run_app};
+use quadrant::app::views::View;
+use quadrant::app::{GuiOptions, run as run_app};
 
 #[derive(Debug, Default, clap::Args)]
 pub struct GuiArgs {

@@ -16,11 +16,11 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use crate::condition::Condition;
-use crate::ship::Ship;
-use crate::ship::file::ShipFile;
-use crate::ship::io::{bundled_tanker, load_ship_file};
-use crate::units::knots_to_m_s;
+use quadrant::condition::Condition;
+use quadrant::model::ship::Ship;
+use quadrant::ship::file::ShipFile;
+use quadrant::ship::io::{bundled_tanker, load_ship_file};
+use quadrant::units::knots_to_m_s;
 
 #[derive(Debug, Parser)]
 #[command(
@@ -91,13 +91,13 @@ fn parse_condition(text: &str) -> Result<Condition, String> {
 #[derive(Debug, Clone)]
 struct ManeuverArg {
     spec: String,
-    maneuver: crate::maneuver::Maneuver,
+    maneuver: quadrant::maneuver::Maneuver,
 }
 
 fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
     Ok(ManeuverArg {
         spec: text.trim().to_string(),
-        maneuver: crate::maneuver::Maneuver::parse(text)?,
+        maneuver: quadrant::maneuver::Maneuver::parse(text)?,
     })
 }
 
@@ -148,9 +148,11 @@ pub fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(error) if !error.use_stderr() => {
-            // --help and --version.
-            let _ = error.print();
-            return ExitCode::SUCCESS;
+            // --help and --version; a closed stdout is a failure like any other.
+            return match error.print() {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(_) => ExitCode::FAILURE,
+            };
         }
         Err(error) => {
             eprintln!("error: {}", one_line_clap_error(&error));

@@ -2,11 +2,10 @@
 
 use serde::Serialize;
 
-use std::fmt::Write;
 
 use super::{ShipArgs, to_json};
-use crate::self_propulsion::self_propulsion_point;
-use crate::units::{m_s_to_knots, rps_to_rpm};
+use quadrant::self_propulsion::self_propulsion_point;
+use quadrant::units::{m_s_to_knots, rps_to_rpm};
 
 #[derive(Debug, clap::Args)]
 pub struct SppArgs {
@@ -14,7 +13,7 @@ pub struct SppArgs {
     ship: ShipArgs,
     /// Simulation condition: cprm, cprs or csrs.
     #[arg(long, value_parser = super::parse_condition)]
-    condition: crate::condition::Condition,
+    condition: quadrant::condition::Condition,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
@@ -52,39 +51,31 @@ pub fn run(args: SppArgs) -> Result<String, String> {
         return to_json(&report);
     }
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "{} self-propulsion point, {} at {:.2} kn",
-        ship.name, report.condition, report.speed_kn
-    );
-    let _ = writeln!(out, "  propeller rate   {:8.2} RPM", report.n_rpm);
-    let _ = writeln!(
-        out,
-        "  steam            {:8.3} of rated",
-        report.steam_fraction
-    );
-    let _ = writeln!(
-        out,
-        "  power            {:8.3} of rated",
-        report.power_fraction
-    );
+    out.push_str(&format!("{} self-propulsion point, {} at {:.2} kn",
+        ship.name, report.condition, report.speed_kn));
+    out.push('\n');
+    out.push_str(&format!("  propeller rate   {:8.2} RPM", report.n_rpm));
+    out.push('\n');
+    out.push_str(&format!("  steam            {:8.3} of rated",
+        report.steam_fraction));
+    out.push('\n');
+    out.push_str(&format!("  power            {:8.3} of rated",
+        report.power_fraction));
+    out.push('\n');
     if report.propellers > 1 {
-        let _ = writeln!(
-            out,
-            "                   {:8.3} of one turbine's rated power (the paper's count)",
-            report.power_fraction_of_one_turbine
-        );
+        out.push_str(&format!("                   {:8.3} of one turbine's rated power (the paper's count)",
+            report.power_fraction_of_one_turbine));
+        out.push('\n');
     }
     let each = if report.propellers > 1 {
         format!(" (each of {})", report.propellers)
     } else {
         String::new()
     };
-    let _ = writeln!(out, "  thrust           {:8.1} kN{each}", report.thrust_kn);
-    let _ = writeln!(
-        out,
-        "  torque           {:8.1} kN m{each}",
-        report.torque_knm
-    );
+    out.push_str(&format!("  thrust           {:8.1} kN{each}", report.thrust_kn));
+    out.push('\n');
+    out.push_str(&format!("  torque           {:8.1} kN m{each}",
+        report.torque_knm));
+    out.push('\n');
     Ok(out)
 }

@@ -2,10 +2,9 @@
 
 use std::path::PathBuf;
 
-use std::fmt::Write;
 
 use super::{load_ship, to_json};
-use crate::validate::{ReferenceTables, TableReport, validate};
+use quadrant::validate::{ReferenceTables, TableReport, validate};
 
 #[derive(Debug, clap::Args)]
 pub struct ValidateArgs {
@@ -57,13 +56,12 @@ pub fn run(args: ValidateArgs) -> Result<String, String> {
 }
 
 fn print_table(out: &mut String, title: &str, table: &TableReport) {
-    let _ = writeln!(
-        out,
-        "{title}: median |error| {:.2} %, max {:.2} %",
-        table.median_abs_err_pct, table.max_abs_err_pct
-    );
+    out.push_str(&format!("{title}: median |error| {:.2} %, max {:.2} %",
+        table.median_abs_err_pct, table.max_abs_err_pct));
+    out.push('\n');
     for row in &table.rows {
-        let _ = writeln!(out, "  {}", row.label);
+        out.push_str(&format!("  {}", row.label));
+        out.push('\n');
         for cell in &row.cells {
             let simulated = cell
                 .simulated
@@ -71,11 +69,9 @@ fn print_table(out: &mut String, title: &str, table: &TableReport) {
             let error = cell
                 .abs_err_pct
                 .map_or("-".to_string(), |e| format!("{e:.2} %"));
-            let _ = writeln!(
-                out,
-                "    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
-                cell.column, cell.paper, simulated, error
-            );
+            out.push_str(&format!("    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
+                cell.column, cell.paper, simulated, error));
+            out.push('\n');
         }
     }
 }
