@@ -1,6 +1,6 @@
 //! The turning circle (Table 5): helm ordered at t = 0 and held until the turn is steady.
 
-use crate::simulation::history::Sample;
+use crate::simulation::history::{Component, Sample};
 use crate::simulation::{SimulationError, Simulator};
 use std::f64::consts::PI;
 
@@ -20,9 +20,10 @@ pub fn is_steady(sample: &Sample) -> bool {
     let s = &sample.state;
     let relative =
         |rate: f64, value: f64| rate.abs() * STEADY_HORIZON_S <= STEADY_TOLERANCE * value.abs();
-    relative(sample.rate[3], s.u_m_s.hypot(s.v_m_s))
-        && relative(sample.rate[4], s.u_m_s.hypot(s.v_m_s))
-        && relative(sample.rate[5], s.r_rad_s)
+    let speed = s.speed_m_s();
+    relative(sample.value_rate(Component::U), speed)
+        && relative(sample.value_rate(Component::V), speed)
+        && relative(sample.value_rate(Component::R), s.r_rad_s)
 }
 
 pub fn run(

@@ -5,20 +5,9 @@
 //! derivative from either side.
 
 use crate::model::forces::ForceBreakdown;
+pub use crate::model::motion::Component;
 use crate::model::motion::{STATE_LEN, ShipState};
 use crate::roots::find_root;
-
-/// Indices into the state array of [`ShipState::to_array`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Component {
-    X0 = 0,
-    Y0 = 1,
-    Psi = 2,
-    U = 3,
-    V = 4,
-    R = 5,
-    ShaftRate = 6,
-}
 
 /// One instant of a run.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,16 +4,18 @@
 
 pub mod controls;
 pub mod dormand_prince;
+pub mod events;
 pub mod history;
+mod rk4;
 
 use thiserror::Error;
 
 use crate::model::motion::{self, Derivative, STATE_LEN, ShipState};
-use crate::roots::find_root;
-use crate::ship::{Scale, Ship};
+use crate::model::ship::{Scale, Ship};
 use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
 use controls::{ControlSchedule, EngineSetting, Ramp};
-use dormand_prince::{Rate, StepControl, Trial};
+use dormand_prince::pair::StepControl;
+use events::EventFn;
 use history::{History, Sample};
 
 /// The default step of the fixed-step reference: short against the tanker's fastest
@@ -37,8 +39,6 @@ pub const MAX_SAMPLE_INTERVAL_S: f64 = 4.0;
 
 /// The first trial step of an adaptive run; the controller adjusts it at once.
 const INITIAL_STEP_S: f64 = 1.0;
-/// An adaptive step shorter than this means that the solution has broken down.
-const MIN_STEP_S: f64 = 1e-8;
 
 /// How the equations of motion are integrated.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,24 +104,6 @@ pub enum Stop {
 /// anything a ship can do.
 const MAX_SPEED_M_S: f64 = 100.0;
 const MAX_YAW_RATE_RAD_S: f64 = 5.0;
-
-/// A function of the state whose sign change is an event.
-type EventFn<'e> = dyn FnMut(&ShipState) -> f64 + 'e;
-
-impl Rate<STATE_LEN> for Derivative {
-    fn rate(&self) -> &[f64; STATE_LEN] {
-        &self.rate
-    }
-}
-
-/// 3-point Gauss-Legendre nodes and weights on [0, 1], for the distance run over an
-/// adaptive step (exact for the dense output's speed to fifth order).
-const GAUSS3_NODES: [f64; 3] = [
-    0.5 - 0.387_298_334_620_741_7,
-    0.5,
-    0.5 + 0.387_298_334_620_741_7,
-];
-const GAUSS3_WEIGHTS: [f64; 3] = [5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0];
 
 pub struct Simulator<'a> {
     ship: &'a Ship,
@@ -275,126 +257,6 @@ impl<'a> Simulator<'a> {
         self.history.samples.push(sample);
     }
 
-    /// One classical RK4 step of length h from the current instant (not committed).
-    fn rk4(&self, h: f64) -> [f64; STATE_LEN] {
-        let t = self.time_s;
-        let y = self.state.to_array();
-        let k1 = self.derivative.rate;
-        let shifted = |k: &[f64; STATE_LEN], factor: f64| {
-            let mut out = y;
-            for (o, ki) in out.iter_mut().zip(k) {
-                *o += factor * ki;
-            }
-            ShipState::from_array(&out)
-        };
-        let middle = t + 0.5 * h;
-        let stage = |time_s: f64, state: &ShipState| {
-            let controls = self.controls.at_in_piece(time_s, middle);
-            motion::derivative(self.ship, self.scale, state, &controls).rate
-        };
-        let k2 = stage(middle, &shifted(&k1, 0.5 * h));
-        let k3 = stage(middle, &shifted(&k2, 0.5 * h));
-        let k4 = stage(t + h, &shifted(&k3, h));
-        let mut out = y;
-        for i in 0..STATE_LEN {
-            out[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        }
-        out
-    }
-
-    /// One Dormand-Prince trial step of length h from the current instant (not
-    /// committed). Every stage uses the control law of the step's piece.
-    fn dormand_prince(&self, h: f64) -> Trial<STATE_LEN, Derivative> {
-        let middle = self.time_s + 0.5 * h;
-        dormand_prince::step(
-            self.time_s,
-            &self.state.to_array(),
-            &self.derivative.rate,
-            h,
-            |time_s, y| {
-                let controls = self.controls.at_in_piece(time_s, middle);
-                motion::derivative(self.ship, self.scale, &ShipState::from_array(y), &controls)
-            },
-        )
-    }
-
-    /// Commits a fixed step that ends at `end_time_s` in `next`.
-    fn commit(&mut self, end_time_s: f64, next: [f64; STATE_LEN]) -> Result<(), SimulationError> {
-        let h = end_time_s - self.time_s;
-        let previous_speed = self.state.speed_m_s();
-        self.time_s = end_time_s;
-        self.state = ShipState::from_array(&next);
-        self.controls.apply_due(self.time_s);
-        self.derivative = self.derivative_at(self.time_s, &self.state);
-        // Trapezoidal distance run; at the reference's short steps its error is far
-        // below the plotted resolution.
-        self.track_m += 0.5 * h * (previous_speed + self.state.speed_m_s());
-        self.check_finite()?;
-        self.record();
-        Ok(())
-    }
-
-    /// Commits an adaptive step that ends at `end_time_s`, sampling its dense output so
-    /// that no two samples lie more than [`MAX_SAMPLE_INTERVAL_S`] apart. The last
-    /// stage's derivative is reused unless a control changes its law at the end.
-    /// Where that makes the derivative jump, the end is recorded twice, with the
-    /// derivative before and after the jump.
-    fn commit_trial(
-        &mut self,
-        end_time_s: f64,
-        trial: &Trial<STATE_LEN, Derivative>,
-        law_changes: bool,
-    ) -> Result<(), SimulationError> {
-        let start_time_s = self.time_s;
-        // The distance run over [from, to] (fractions of the step), by Gauss-Legendre
-        // on the dense output's speed.
-        let distance = |from: f64, to: f64| {
-            let span = to - from;
-            let sum: f64 = GAUSS3_NODES
-                .iter()
-                .zip(GAUSS3_WEIGHTS)
-                .map(|(node, weight)| {
-                    let y = trial.dense(from + node * span);
-                    weight * (y[3] * y[3] + y[4] * y[4]).sqrt()
-                })
-                .sum();
-            sum * span * trial.h
-        };
-        // Samples inside the step, under the controls of its piece.
-        let pieces = (trial.h / MAX_SAMPLE_INTERVAL_S).ceil().max(1.0) as usize;
-        let mut theta_before = 0.0;
-        for i in 1..pieces {
-            let theta = i as f64 / pieces as f64;
-            let time_s = start_time_s + theta * trial.h;
-            let state = ShipState::from_array(&trial.dense(theta));
-            let controls = self.controls.at_in_piece(time_s, start_time_s);
-            let derivative = motion::derivative(self.ship, self.scale, &state, &controls);
-            self.track_m += distance(theta_before, theta);
-            theta_before = theta;
-            let sample = self.sample(time_s, state, &derivative, self.track_m);
-            self.history.samples.push(sample);
-        }
-        self.track_m += distance(theta_before, 1.0);
-        self.time_s = end_time_s;
-        self.state = ShipState::from_array(&trial.y);
-        self.controls.apply_due(self.time_s);
-        self.derivative = trial.end_rate;
-        self.check_finite()?;
-        if law_changes {
-            let after = self.derivative_at(self.time_s, &self.state);
-            if after.rate != self.derivative.rate {
-                // The derivative jumps here (a shaft-rate ramp starts or ends): record
-                // the instant with its derivative from either side, so that the
-                // interpolant of neither neighbouring segment sees the other's slope.
-                self.record();
-            }
-            self.derivative = after;
-            self.check_finite()?;
-        }
-        self.record();
-        Ok(())
-    }
-
     fn check_finite(&self) -> Result<(), SimulationError> {
         let s = &self.state;
         let finite = s.to_array().iter().all(|x| x.is_finite())
@@ -466,179 +328,5 @@ impl<'a> Simulator<'a> {
             }
         }
         Ok(Stop::EndTime)
-    }
-
-    /// One fixed RK4 step toward `limit`, stopping at a sign change of `event`;
-    /// returns whether it did.
-    fn rk4_step(
-        &mut self,
-        step_s: f64,
-        limit: f64,
-        event: Option<&mut EventFn<'_>>,
-    ) -> Result<bool, SimulationError> {
-        let room = limit - self.time_s;
-        let (h, end_time_s) = if step_s >= room {
-            (room, limit)
-        } else {
-            (step_s, self.time_s + step_s)
-        };
-        let next = self.rk4(h);
-        let Some(g) = event else {
-            self.commit(end_time_s, next)?;
-            return Ok(false);
-        };
-        let g_before = g(&self.state);
-        let g_after = g(&ShipState::from_array(&next));
-        if g_before != 0.0 && g_before * g_after <= 0.0 {
-            // Land on or just past the root, so that the history shows the crossing.
-            let mut h_event = self.locate(h, next, g);
-            let mut at_event = self.rk4(h_event);
-            let mut nudge = 1e-9 * h;
-            while g_before * g(&ShipState::from_array(&at_event)) > 0.0 && h_event < h {
-                h_event = (h_event + nudge).min(h);
-                nudge *= 4.0;
-                at_event = self.rk4(h_event);
-            }
-            self.commit(self.time_s + h_event, at_event)?;
-            return Ok(true);
-        }
-        self.commit(end_time_s, next)?;
-        Ok(false)
-    }
-
-    /// The step length at which `event` vanishes within an RK4 step of length h that
-    /// ends at `next`, on the step's cubic Hermite interpolant.
-    fn locate(&self, h: f64, next: [f64; STATE_LEN], event: &mut EventFn<'_>) -> f64 {
-        let y0 = self.state.to_array();
-        let f0 = self.derivative.rate;
-        let f1 = self
-            .derivative_at(self.time_s + h, &ShipState::from_array(&next))
-            .rate;
-        let along = |fraction: f64| {
-            let (s, s2, s3) = (
-                fraction,
-                fraction * fraction,
-                fraction * fraction * fraction,
-            );
-            let mut out = [0.0; STATE_LEN];
-            for i in 0..STATE_LEN {
-                out[i] = (2.0 * s3 - 3.0 * s2 + 1.0) * y0[i]
-                    + (s3 - 2.0 * s2 + s) * h * f0[i]
-                    + (-2.0 * s3 + 3.0 * s2) * next[i]
-                    + (s3 - s2) * h * f1[i];
-            }
-            ShipState::from_array(&out)
-        };
-        let fraction = find_root(|s| event(&along(s)), 0.0, 1.0, 1e-12).unwrap_or(1.0);
-        (fraction * h).max(1e-9 * h)
-    }
-
-    /// The accepted Dormand-Prince step toward `limit`: trial steps shrink until the
-    /// error estimate meets the tolerance. Returns the step and whether it reaches
-    /// `limit`.
-    fn accepted_trial(
-        &mut self,
-        tolerance: f64,
-        limit: f64,
-    ) -> Result<(Trial<STATE_LEN, Derivative>, bool), SimulationError> {
-        let absolute = self.state_scales.map(|scale| tolerance * scale);
-        loop {
-            let room = limit - self.time_s;
-            let reaches_limit = self.next_step_s >= room;
-            let h = if reaches_limit {
-                room
-            } else {
-                self.next_step_s
-            };
-            let trial = self.dormand_prince(h);
-            let verdict = self
-                .step_control
-                .judge(h, trial.error_norm(&absolute, tolerance));
-            if verdict.accepted {
-                // A step cut short by a breakpoint says little about the step the flow
-                // allows: keep the longer one.
-                self.next_step_s = if reaches_limit {
-                    verdict.next_h.max(self.next_step_s)
-                } else {
-                    verdict.next_h
-                };
-                return Ok((trial, reaches_limit));
-            }
-            self.next_step_s = verdict.next_h;
-            if self.next_step_s < MIN_STEP_S {
-                return Err(self.diverged());
-            }
-        }
-    }
-
-    /// One adaptive step toward `limit` (`breakpoint` is where the control law next
-    /// changes), stopping at a sign change of `event`; returns whether it did.
-    fn dormand_prince_step(
-        &mut self,
-        tolerance: f64,
-        limit: f64,
-        breakpoint: f64,
-        event: Option<&mut EventFn<'_>>,
-    ) -> Result<bool, SimulationError> {
-        let (trial, reaches_limit) = self.accepted_trial(tolerance, limit)?;
-        let end_time_s = if reaches_limit {
-            limit
-        } else {
-            self.time_s + trial.h
-        };
-        let law_changes = end_time_s >= breakpoint;
-        let Some(g) = event else {
-            self.commit_trial(end_time_s, &trial, law_changes)?;
-            return Ok(false);
-        };
-        let g_before = g(&self.state);
-        let g_after = g(&ShipState::from_array(&trial.y));
-        if !(g_before != 0.0 && g_before * g_after <= 0.0) {
-            self.commit_trial(end_time_s, &trial, law_changes)?;
-            return Ok(false);
-        }
-        let at_event = self.reach_event(&trial, g_before, g);
-        let end_time_s = self.time_s + at_event.h;
-        self.commit_trial(end_time_s, &at_event, end_time_s >= breakpoint)?;
-        Ok(true)
-    }
-
-    /// The partial step that ends on (or a hair past) the root of `event` within the
-    /// accepted `trial`: the root is located on the dense output, then the partial
-    /// step's length is corrected by Newton iterations with the slope of the event
-    /// along the dense output, since the step and its interpolant differ by the local
-    /// error.
-    fn reach_event(
-        &self,
-        trial: &Trial<STATE_LEN, Derivative>,
-        g_before: f64,
-        event: &mut EventFn<'_>,
-    ) -> Trial<STATE_LEN, Derivative> {
-        let h = trial.h;
-        let mut along = |theta: f64| event(&ShipState::from_array(&trial.dense(theta)));
-        let theta = find_root(&mut along, 0.0, 1.0, 1e-12).unwrap_or(1.0);
-        let delta = 1e-4;
-        let slope_per_s = (along((theta + delta).min(1.0)) - along((theta - delta).max(0.0)))
-            / (((theta + delta).min(1.0) - (theta - delta).max(0.0)) * h);
-        let tiny = 1e-9 * h;
-        let mut h_event = (theta * h).max(tiny);
-        let mut at_event = self.dormand_prince(h_event);
-        for _ in 0..4 {
-            let miss = event(&ShipState::from_array(&at_event.y));
-            let correction = miss / slope_per_s;
-            if !correction.is_finite() || correction.abs() < tiny {
-                break;
-            }
-            h_event = (h_event - correction).clamp(tiny, h);
-            at_event = self.dormand_prince(h_event);
-        }
-        // Land on or just past the root, so that the history shows the crossing.
-        let mut nudge = 1e-3 * tiny;
-        while g_before * event(&ShipState::from_array(&at_event.y)) > 0.0 && h_event < h {
-            h_event = (h_event + nudge).min(h);
-            nudge *= 4.0;
-            at_event = self.dormand_prince(h_event);
-        }
-        at_event
     }
 }
