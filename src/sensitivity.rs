@@ -14,11 +14,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use rayon::prelude::*;
 use thiserror::Error;
 
-use crate::characteristics::{Characteristics, column_names, column_title};
+use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
 use crate::coefficients::{Coefficient, Group, catalogue};
 use crate::condition::Condition;
 use crate::maneuver::{Maneuver, RunSetup, simulate};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::ship::file::ShipFile;
 use crate::ship::validate::validate;
 
@@ -48,9 +48,9 @@ pub enum SensitivityError {
     #[error("the unperturbed run fails: {0}")]
     BaseRun(String),
     #[error("the unperturbed run does not reach {0}")]
-    BaseNotReached(&'static str),
+    BaseNotReached(Characteristic),
     #[error("the unperturbed run's {0} is 0, so its change in % is undefined")]
-    BaseZero(&'static str),
+    BaseZero(Characteristic),
 }
 
 /// What to sweep.
@@ -58,7 +58,7 @@ pub enum SensitivityError {
 pub struct SweepSpec {
     pub condition: Condition,
     pub maneuver: Maneuver,
-    /// A column name of [`Characteristics::columns`] (e.g. `tactical_diameter_m`) or
+    /// A characteristic's key (e.g. `tactical_diameter_m`) or
     /// the leading words of its title (e.g. "tactical diameter"); see
     /// [`resolve_characteristic`].
     pub characteristic: String,
@@ -128,10 +128,7 @@ impl SensitivityRow {
 pub struct Sweep {
     pub ship_name: String,
     pub condition: Condition,
-    /// The column name of the characteristic, e.g. `tactical_diameter_m`.
-    pub characteristic: &'static str,
-    /// Its title with unit, e.g. "tactical diameter (m)".
-    pub title: &'static str,
+    pub characteristic: Characteristic,
     pub percent: f64,
     /// The characteristic of the unperturbed run.
     pub base: f64,
@@ -140,39 +137,41 @@ pub struct Sweep {
     pub rows: Vec<SensitivityRow>,
 }
 
-/// The column name `name` stands for among `maneuver`'s characteristics: a column name
-/// (any case), or the leading words of exactly one column's title ("tactical diameter",
+/// The characteristic `name` stands for among `maneuver`'s: a key (any case), or the
+/// leading words of exactly one title with its symbol and unit ("tactical diameter",
 /// "first overshoot"; `_` and `-` read as spaces).
 pub fn resolve_characteristic(
     maneuver: &Maneuver,
     name: &str,
-) -> Result<&'static str, SensitivityError> {
-    let names = column_names(maneuver);
-    if names.is_empty() {
+) -> Result<Characteristic, SensitivityError> {
+    let offered = characteristics_of(maneuver);
+    if offered.is_empty() {
         return Err(SensitivityError::NoCharacteristics);
     }
     let wanted = name.trim();
-    if let Some(exact) = names.iter().find(|n| n.eq_ignore_ascii_case(wanted)) {
-        return Ok(exact);
+    if let Some(exact) = offered.iter().find(|c| c.key().eq_ignore_ascii_case(wanted)) {
+        return Ok(*exact);
     }
     let words = wanted.to_lowercase().replace(['_', '-'], " ");
-    let by_title: Vec<&'static str> = names
+    let by_title: Vec<Characteristic> = offered
         .iter()
         .copied()
-        .filter(|n| {
-            column_title(n).is_some_and(|title| {
-                title
-                    .strip_prefix(words.as_str())
-                    .is_some_and(|rest| rest.starts_with(' '))
-            })
+        .filter(|c| {
+            c.label()
+                .strip_prefix(words.as_str())
+                .is_some_and(|rest| rest.starts_with(' '))
         })
         .collect();
     match by_title.as_slice() {
-        [one] if !words.is_empty() => Ok(one),
+        [one] if !words.is_empty() => Ok(*one),
         _ => Err(SensitivityError::UnknownCharacteristic {
             name: wanted.to_string(),
             maneuver: maneuver_kind(maneuver),
-            valid: names.join(", "),
+            valid: offered
+                .iter()
+                .map(|c| c.key())
+                .collect::<Vec<_>>()
+                .join(", "),
         }),
     }
 }
@@ -203,7 +202,7 @@ pub fn characteristic_of(
     file: &ShipFile,
     condition: Condition,
     maneuver: &Maneuver,
-    name: &'static str,
+    name: Characteristic,
 ) -> Result<f64, String> {
     reached(file, condition, maneuver, name)?
         .ok_or_else(|| format!("the run does not reach {name}"))
@@ -214,7 +213,7 @@ fn reached(
     file: &ShipFile,
     condition: Condition,
     maneuver: &Maneuver,
-    name: &'static str,
+    name: Characteristic,
 ) -> Result<Option<f64>, String> {
     validate(file).map_err(|violations| match violations.first() {
         Some(first) => format!("invalid ship: {first}"),
@@ -224,10 +223,7 @@ fn reached(
     let setup = RunSetup::new(&ship, condition, maneuver.clone());
     let run = simulate(&ship, &setup).map_err(|e| e.to_string())?;
     Ok(Characteristics::of(&run)
-        .columns()
-        .into_iter()
-        .find(|(column, _)| *column == name)
-        .and_then(|(_, value)| value)
+        .get(name)
         .filter(|v| v.is_finite()))
 }
 
@@ -302,7 +298,6 @@ pub fn sweep(
         ship_name: file.name.clone(),
         condition: spec.condition,
         characteristic: name,
-        title: column_title(name).unwrap_or(name),
         percent,
         base,
         rows,
@@ -345,7 +340,8 @@ mod tests {
             (&crashback, "stop time", "stop_time_s"),
         ];
         for (m, name, expected) in cases {
-            assert_eq!(resolve_characteristic(m, name), Ok(expected), "{name}");
+            let resolved = resolve_characteristic(m, name).map(Characteristic::key);
+            assert_eq!(resolved, Ok(expected), "{name}");
         }
     }
 
@@ -359,8 +355,9 @@ mod tests {
             };
             let message = error.to_string();
             assert!(message.contains("a turning circle"), "{message}");
-            for valid in column_names(&turning) {
-                assert!(message.contains(valid), "{message} lacks {valid}");
+            for valid in characteristics_of(&turning) {
+                let key = valid.key();
+                assert!(message.contains(key), "{message} lacks {key}");
             }
         }
     }
@@ -432,7 +429,7 @@ mod tests {
         let never = |_: usize, _: usize| panic!("no progress expected");
         assert_eq!(
             sweep(&tanker(), &spec, &never).map(|_| ()),
-            Err(SensitivityError::BaseNotReached("tactical_diameter_m"))
+            Err(SensitivityError::BaseNotReached(Characteristic::TacticalDiameter))
         );
         let mut invalid = tanker();
         invalid.rudder.k_LR = -1.0;

@@ -5,15 +5,15 @@ use rayon::prelude::*;
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::characteristics::Characteristics;
+use crate::characteristics::{Characteristic, Characteristics};
 use crate::condition::Condition;
 use crate::maneuver::turning::Turning;
 use crate::maneuver::zigzag::Zigzag;
 use crate::maneuver::{Maneuver, ManeuverError, RunSetup, simulate};
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::simulation::Integrator;
 
-/// The paper's tables as shipped with Quadrant (copies of ../shared/reference).
+/// The paper's Tables 4 and 5 as shipped with Quadrant (`assets/reference/`).
 pub const TABLE4_CSV: &str = include_str!("../assets/reference/tanker_table4_zigzag.csv");
 pub const TABLE5_CSV: &str = include_str!("../assets/reference/tanker_table5_turning.csv");
 
@@ -151,15 +151,13 @@ fn compare(
                 row: row.label.clone(),
                 source,
             })?;
-            let columns = Characteristics::of(&run).columns();
+            let characteristics = Characteristics::of(&run);
             let cells = row
                 .values
                 .iter()
                 .map(|(column, paper)| {
-                    let simulated = columns
-                        .iter()
-                        .find(|(name, _)| name == column)
-                        .and_then(|(_, v)| *v);
+                    let simulated =
+                        Characteristic::from_key(column).and_then(|c| characteristics.get(c));
                     Cell {
                         column: column.clone(),
                         paper: *paper,

@@ -126,7 +126,7 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     harness.state_mut().wait_for_sweep();
     harness.run_steps(3);
     let sweep = harness.state().sensitivity.sweep.clone().unwrap();
-    assert_eq!(sweep.characteristic, "tactical_diameter_m");
+    assert_eq!(sweep.characteristic.key(), "tactical_diameter_m");
     let rank = |key: &str| sweep.rows.iter().position(|r| r.key == key).unwrap();
     assert!(
         rank("rudder.k_LR") < rank("ideal_fluid.X_vv_bis"),

@@ -40,6 +40,7 @@ fn push_rect(mesh: &mut Mesh, (x0, y0): (f32, f32), (x1, y1): (f32, f32), color:
 /// flipped y shows), and a 50 % blue rectangle on the right.
 fn test_mesh() -> Mesh {
     let mut mesh = Mesh {
+        skipped_shapes: 0,
         width_px: 64,
         height_px: 48,
         background: WHITE,
@@ -139,6 +140,7 @@ fn edges_are_antialiased() {
 fn empty_mesh_renders_the_background() {
     let mut renderer = renderer();
     let empty = Mesh {
+        skipped_shapes: 0,
         width_px: 64,
         height_px: 48,
         background: [0.2, 0.4, 0.6, 1.0],
@@ -164,6 +166,7 @@ fn rerendering_at_other_sizes() {
     // 30 px rows (120 bytes) are padded to 256 in the readback: a wrong unpadding shifts
     // the green band from row to row.
     let mut small = Mesh {
+        skipped_shapes: 0,
         width_px: 30,
         height_px: 20,
         background: [0.0, 0.0, 0.0, 1.0],

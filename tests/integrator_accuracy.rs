@@ -70,7 +70,7 @@ fn crashbacks_agree_with_the_fine_fixed_step_reference() {
         let columns = |integrator: Integrator| {
             let mut setup = RunSetup::new(&ship, Condition::Csrs, Maneuver::parse(spec).unwrap());
             setup.integrator = integrator;
-            Characteristics::of(&simulate(&ship, &setup).unwrap()).columns()
+            Characteristics::of(&simulate(&ship, &setup).unwrap()).values()
         };
         let (adaptive, reference) = (columns(Integrator::default()), columns(REFERENCE));
         assert_eq!(adaptive.len(), 5);

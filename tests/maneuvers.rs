@@ -3,7 +3,7 @@
 mod common;
 
 use common::{assert_close, tanker};
-use quadrant::characteristics::Characteristics;
+use quadrant::characteristics::{Characteristics, Value};
 use quadrant::condition::Condition;
 use quadrant::maneuver::zigzag::Zigzag;
 use quadrant::maneuver::{Maneuver, OrderSchedule, RunSetup, simulate};
@@ -17,9 +17,9 @@ fn zigzag_20_20() -> Maneuver {
     })
 }
 
-fn columns(ship: &quadrant::ship::Ship, setup: &RunSetup) -> Vec<(&'static str, Option<f64>)> {
+fn columns(ship: &quadrant::model::ship::Ship, setup: &RunSetup) -> Vec<Value> {
     let run = simulate(ship, setup).unwrap();
-    Characteristics::of(&run).columns()
+    Characteristics::of(&run).values()
 }
 
 #[test]
@@ -149,10 +149,10 @@ fn rpm_orders_ramp_the_shaft() {
 fn steering_gear_time_lag_delays_the_turn() {
     let mut file = common::tanker_file();
     let turn = Maneuver::parse("turning:-35").unwrap();
-    let base = quadrant::ship::Ship::from_file(&file);
+    let base = quadrant::model::ship::Ship::from_file(&file);
     file.steering_gear.T_L_s = 10.0;
-    let lagged = quadrant::ship::Ship::from_file(&file);
-    let t90 = |ship: &quadrant::ship::Ship| {
+    let lagged = quadrant::model::ship::Ship::from_file(&file);
+    let t90 = |ship: &quadrant::model::ship::Ship| {
         let run = simulate(ship, &RunSetup::new(ship, Condition::Csrs, turn.clone())).unwrap();
         run.history
             .crossing(Component::Psi, 90f64.to_radians(), 0.0)

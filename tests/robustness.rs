@@ -14,7 +14,7 @@ use quadrant::characteristics::Characteristics;
 use quadrant::coefficients::{Group, catalogue};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, ManeuverError, ManeuverRun, OrderSchedule, RunSetup, simulate};
-use quadrant::ship::Ship;
+use quadrant::model::ship::Ship;
 use quadrant::ship::file::ShipFile;
 use quadrant::ship::validate::validate;
 use quadrant::units::knots_to_m_s;
@@ -47,7 +47,7 @@ fn assert_finite(run: &ManeuverRun) -> Result<(), TestCaseError> {
             s.time_s
         );
     }
-    for (name, value) in Characteristics::of(run).columns() {
+    for (name, value) in Characteristics::of(run).values() {
         prop_assert!(value.is_none_or(f64::is_finite), "{} = {:?}", name, value);
     }
     Ok(())

@@ -11,7 +11,7 @@ use quadrant::coefficients::{catalogue, find};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, RunSetup, simulate};
 use quadrant::sensitivity::{SensitivityRow, Sweep, SweepSpec, sweep};
-use quadrant::ship::Ship;
+use quadrant::model::ship::Ship;
 use quadrant::ship::file::ShipFile;
 
 fn maneuver(spec: &str) -> Maneuver {
@@ -202,7 +202,7 @@ fn the_first_overshoot_sweep_of_a_zigzag() {
         Ok(s) => s,
         Err(e) => panic!("{e}"),
     };
-    assert_eq!(result.characteristic, "alpha_01_deg");
+    assert_eq!(result.characteristic.key(), "alpha_01_deg");
     // Table 4, CSRS 20/20: alpha_01 = 7.6 deg.
     common::assert_close(result.base, 7.6, 0.3, "base first overshoot");
     let effect = |key: &str| row(&result, key).effect_percent(result.base).unwrap_or(0.0);

@@ -11,7 +11,7 @@ use eframe::egui_wgpu::RenderState;
 
 use super::plot_view::PlotView;
 use super::session::Session;
-use crate::characteristics::{column_names, column_title};
+use crate::characteristics::{Characteristic, characteristics_of};
 use crate::maneuver::Maneuver;
 use crate::plot::figure::Figure;
 use crate::plot::figures::tornado::{self, DEFAULT_BARS};
@@ -26,8 +26,7 @@ struct Progress {
 }
 
 pub struct SensitivityExplorer {
-    /// The characteristic's column name (`tactical_diameter_m`, ...).
-    pub characteristic: Option<&'static str>,
+    pub characteristic: Option<Characteristic>,
     pub percent: f64,
     running: Option<Arc<Progress>>,
     /// The last finished sweep, the figure drawn from it and their revision.
@@ -55,19 +54,13 @@ impl Default for SensitivityExplorer {
 
 /// The characteristic a maneuver's sweep starts with: the one its sensitivity is
 /// usually quoted for.
-fn default_characteristic(maneuver: &Maneuver) -> Option<&'static str> {
-    let names = column_names(maneuver);
-    let preferred = match maneuver {
-        Maneuver::Zigzag(_) => "alpha_01_deg",
-        Maneuver::Turning(_) => "tactical_diameter_m",
-        Maneuver::Crashback(_) => "head_reach_m",
-        Maneuver::Orders(_) => "",
-    };
-    names
-        .iter()
-        .copied()
-        .find(|n| *n == preferred)
-        .or_else(|| names.first().copied())
+fn default_characteristic(maneuver: &Maneuver) -> Option<Characteristic> {
+    match maneuver {
+        Maneuver::Zigzag(_) => Some(Characteristic::FirstOvershoot),
+        Maneuver::Turning(_) => Some(Characteristic::TacticalDiameter),
+        Maneuver::Crashback(_) => Some(Characteristic::HeadReach),
+        Maneuver::Orders(_) => None,
+    }
 }
 
 impl SensitivityExplorer {
@@ -104,7 +97,7 @@ impl SensitivityExplorer {
         };
         let Some(characteristic) = self
             .characteristic
-            .filter(|c| column_names(&maneuver).contains(c))
+            .filter(|c| characteristics_of(&maneuver).contains(c))
             .or_else(|| default_characteristic(&maneuver))
         else {
             self.problem = Some("a schedule of orders has no characteristics to sweep".to_owned());
@@ -116,7 +109,7 @@ impl SensitivityExplorer {
         let spec = SweepSpec {
             condition: session.condition,
             maneuver,
-            characteristic: characteristic.to_owned(),
+            characteristic: characteristic.key().to_owned(),
             percent: self.percent,
         };
         let progress = Arc::new(Progress::default());
@@ -184,12 +177,12 @@ impl SensitivityExplorer {
         let maneuver = session.editor.maneuver().ok();
         ui.horizontal(|ui| {
             let label = ui.label("Characteristic");
-            let names = maneuver.as_ref().map(column_names).unwrap_or_default();
+            let names = maneuver.as_ref().map(characteristics_of).unwrap_or_default();
             let selected = self
                 .characteristic
                 .filter(|c| names.contains(c))
                 .or_else(|| maneuver.as_ref().and_then(default_characteristic));
-            let title = |name: &str| column_title(name).unwrap_or("?").to_owned();
+            let title = |c: Characteristic| c.label();
             egui::ComboBox::from_id_salt("sensitivity characteristic")
                 .selected_text(selected.map_or_else(String::new, title))
                 .show_ui(ui, |ui| {

@@ -21,7 +21,7 @@ use crate::coefficients::Group;
 use crate::condition::Condition;
 use crate::maneuver::OrderSchedule;
 use crate::plot::figure::Figure;
-use crate::ship::Ship;
+use crate::model::ship::Ship;
 use crate::ship::io::load_ship_file;
 use crate::validate::paper_values;
 
@@ -601,7 +601,7 @@ impl QuadrantApp {
 
     fn characteristics(&self, ui: &mut egui::Ui) {
         let columns = |run: Option<&crate::maneuver::ManeuverRun>| {
-            run.map(|r| Characteristics::of(r).columns())
+            run.map(|r| Characteristics::of(r).values())
         };
         let current = columns(self.session.current.as_deref());
         let ghost = columns(self.session.ghost.as_deref());
@@ -645,8 +645,8 @@ impl QuadrantApp {
                     let before = ghost.as_ref().and_then(|c| c.get(i)).and_then(|c| c.1);
                     let printed = paper
                         .as_ref()
-                        .and_then(|p| p.iter().find(|(column, _)| column == name).map(|(_, v)| *v));
-                    ui.monospace(*name);
+                        .and_then(|p| p.iter().find(|(column, _)| column == name.key()).map(|(_, v)| *v));
+                    ui.monospace(name.key());
                     ui.monospace(cell(now));
                     ui.monospace(cell(before));
                     ui.monospace(cell(now.zip(before).map(|(a, b)| a - b)));

@@ -1,6 +1,6 @@
 //! Crashback characteristics: where and when the ship stops (u first reaches 0).
 
-use super::Column;
+use super::{Characteristic, Value};
 use crate::simulation::history::{Component, History};
 use crate::units::rad_to_deg;
 
@@ -30,16 +30,16 @@ impl CrashbackCharacteristics {
         }
     }
 
-    pub fn columns(&self) -> Vec<Column> {
+    pub fn values(&self) -> Vec<Value> {
+        use Characteristic as C;
         vec![
-            ("stop_time_s", self.stop_time_s),
-            ("head_reach_m", self.head_reach_m),
-            ("lateral_deviation_m", self.lateral_deviation_m),
-            (
-                "heading_change_deg",
+            (C::StopTime, self.stop_time_s),
+            (C::HeadReach, self.head_reach_m),
+            (C::LateralDeviation, self.lateral_deviation_m),
+            (C::HeadingChange,
                 self.heading_change_rad.map(rad_to_deg),
             ),
-            ("track_reach_m", self.track_reach_m),
+            (C::TrackReach, self.track_reach_m),
         ]
     }
 }

@@ -1,16 +1,21 @@
-//! Maneuver characteristics (MODEL.md §6): Table 4 for zigzags, Table 5 for turning
-//! circles, and the stopping figures of a crashback. Computed from a run's history
-//! with crossings located on its interpolant. Values are SI; [`Characteristics::columns`]
-//! gives them in the paper's units under the reference tables' column names.
+//! Maneuver characteristics (defined in docs/model.md): Table 4 for zigzags, Table 5 for
+//! turning circles, and the stopping figures of a crashback. Computed from a run's
+//! history with crossings located on its interpolant. Values are SI;
+//! [`Characteristics::values`] gives them in the paper's units, keyed by the
+//! [`catalogue`].
 
+pub mod catalogue;
 pub mod crashback;
 pub mod turning;
 pub mod zigzag;
 
 use crate::maneuver::{Maneuver, ManeuverRun};
 
-/// A named value in the paper's units; None where the run does not reach it.
-pub type Column = (&'static str, Option<f64>);
+pub use catalogue::Characteristic;
+
+/// A characteristic's value in the paper's units (its [`Characteristic::unit`]); None
+/// where the run does not reach it.
+pub type Value = (Characteristic, Option<f64>);
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Characteristics {
@@ -39,62 +44,34 @@ impl Characteristics {
         }
     }
 
-    pub fn columns(&self) -> Vec<Column> {
+    pub fn values(&self) -> Vec<Value> {
         match self {
-            Characteristics::Zigzag(z) => z.columns(),
-            Characteristics::Turning(t) => t.columns(),
-            Characteristics::Crashback(c) => c.columns(),
+            Characteristics::Zigzag(z) => z.values(),
+            Characteristics::Turning(t) => t.values(),
+            Characteristics::Crashback(c) => c.values(),
             Characteristics::None => Vec::new(),
         }
     }
+
+    /// The value of one characteristic, if this maneuver reports it and reaches it.
+    pub fn get(&self, characteristic: Characteristic) -> Option<f64> {
+        self.values()
+            .into_iter()
+            .find(|(c, _)| *c == characteristic)
+            .and_then(|(_, v)| v)
+    }
 }
 
-/// The column names a maneuver's characteristics offer, in [`Characteristics::columns`]
-/// order; empty for a schedule of orders.
-pub fn column_names(maneuver: &Maneuver) -> Vec<&'static str> {
+/// The characteristics a maneuver reports, in [`Characteristics::values`] order; empty
+/// for a schedule of orders.
+pub fn characteristics_of(maneuver: &Maneuver) -> Vec<Characteristic> {
     let empty = match maneuver {
         Maneuver::Zigzag(_) => Characteristics::Zigzag(Default::default()),
         Maneuver::Turning(_) => Characteristics::Turning(Default::default()),
         Maneuver::Crashback(_) => Characteristics::Crashback(Default::default()),
         Maneuver::Orders(_) => Characteristics::None,
     };
-    empty.columns().into_iter().map(|(name, _)| name).collect()
-}
-
-/// A column's name in words with its unit, for titles and axes, e.g.
-/// "tactical diameter (m)"; None for an unknown column.
-pub fn column_title(name: &str) -> Option<&'static str> {
-    Some(match name {
-        "T_a_s" => "time to first execute T_a (s)",
-        "T_b1_s" => "first execute to first check T_b1 (s)",
-        "T_c_s" => "first check to zero heading T_c (s)",
-        "T_r_s" => "reach time T_r (s)",
-        "T_b2_s" => "second execute to second check T_b2 (s)",
-        "T_s" => "zigzag period T (s)",
-        "alpha_01_deg" => "first overshoot alpha_01 (deg)",
-        "alpha_02_deg" => "second overshoot alpha_02 (deg)",
-        "y0_max_m" => "largest lateral deviation y0_max (m)",
-        "r_max1_deg_s" => "largest yaw rate to first check r_max1 (deg/s)",
-        "r_max2_deg_s" => "largest yaw rate to second check r_max2 (deg/s)",
-        "advance_m" => "advance (m)",
-        "transfer_m" => "transfer (m)",
-        "max_advance_m" => "maximum advance (m)",
-        "tactical_diameter_m" => "tactical diameter (m)",
-        "t90_s" => "time to 90 deg heading (s)",
-        "t180_s" => "time to 180 deg heading (s)",
-        "max_transfer_m" => "maximum transfer (m)",
-        "R_steady_m" => "steady turning radius (m)",
-        "beta_steady_deg" => "steady drift angle (deg)",
-        "r_steady_deg_s" => "steady yaw rate (deg/s)",
-        "U_steady_kn" => "steady speed (kn)",
-        "U_over_U0" => "steady speed over approach speed (-)",
-        "stop_time_s" => "stop time (s)",
-        "head_reach_m" => "head reach (m)",
-        "lateral_deviation_m" => "lateral deviation at the stop (m)",
-        "heading_change_deg" => "heading change at the stop (deg)",
-        "track_reach_m" => "track reach (m)",
-        _ => return None,
-    })
+    empty.values().into_iter().map(|(c, _)| c).collect()
 }
 
 /// Offset past a located root before searching for the next one, so that the same
@@ -106,24 +83,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_column_of_every_maneuver_has_a_title() {
-        for spec in ["zigzag:20/20", "turning:-35", "crashback:0"] {
-            let maneuver = match Maneuver::parse(spec) {
-                Ok(m) => m,
-                Err(e) => panic!("{e}"),
-            };
-            let names = column_names(&maneuver);
-            assert!(names.len() >= 5, "{spec}: {names:?}");
-            for name in names {
-                assert!(column_title(name).is_some(), "{spec}: {name} has no title");
-            }
-        }
-        let turning = Maneuver::parse("turning:-35").unwrap();
-        assert_eq!(column_names(&turning)[3], "tactical_diameter_m");
-        assert_eq!(
-            column_title("alpha_01_deg"),
-            Some("first overshoot alpha_01 (deg)")
-        );
-        assert_eq!(column_title("nonsense"), None);
+    fn each_maneuver_reports_its_tables_columns() {
+        let of = |spec: &str| match Maneuver::parse(spec) {
+            Ok(m) => characteristics_of(&m),
+            Err(e) => panic!("{e}"),
+        };
+        let zigzag = of("zigzag:20/20");
+        assert_eq!(zigzag.len(), 11);
+        assert_eq!(zigzag[6], Characteristic::FirstOvershoot);
+        let turning = of("turning:-35");
+        assert_eq!(turning.len(), 12);
+        assert_eq!(turning[3], Characteristic::TacticalDiameter);
+        let crashback = of("crashback:0");
+        assert_eq!(crashback.len(), 5);
+        assert_eq!(crashback[1], Characteristic::HeadReach);
+        // Together they are the whole catalogue, in its order.
+        let all: Vec<_> = [zigzag, turning, crashback].concat();
+        assert_eq!(all, Characteristic::ALL.to_vec());
     }
 }

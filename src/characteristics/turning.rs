@@ -1,8 +1,8 @@
-//! Turning-circle characteristics, Table 5 (definitions of MODEL.md §6).
+//! Turning-circle characteristics, Table 5 (defined in docs/model.md).
 
 use std::f64::consts::PI;
 
-use super::Column;
+use super::{Characteristic, Value};
 use crate::maneuver::turning::Turning;
 use crate::simulation::history::{Component, History};
 use crate::units::{m_s_to_knots, rad_to_deg};
@@ -65,24 +65,25 @@ impl TurningCharacteristics {
     }
 
     /// Table 5's columns, in metres, seconds, degrees, deg/s and knots.
-    pub fn columns(&self) -> Vec<Column> {
+    pub fn values(&self) -> Vec<Value> {
+        use Characteristic as C;
         let ratio = self
             .steady_speed_m_s
             .filter(|_| self.approach_speed_m_s > 0.0)
             .map(|u| u / self.approach_speed_m_s);
         vec![
-            ("advance_m", self.advance_m),
-            ("transfer_m", self.transfer_m),
-            ("max_advance_m", self.max_advance_m),
-            ("tactical_diameter_m", self.tactical_diameter_m),
-            ("t90_s", self.t90_s),
-            ("t180_s", self.t180_s),
-            ("max_transfer_m", self.max_transfer_m),
-            ("R_steady_m", self.steady_radius_m),
-            ("beta_steady_deg", self.steady_drift_rad.map(rad_to_deg)),
-            ("r_steady_deg_s", self.steady_yaw_rate_rad_s.map(rad_to_deg)),
-            ("U_steady_kn", self.steady_speed_m_s.map(m_s_to_knots)),
-            ("U_over_U0", ratio),
+            (C::Advance, self.advance_m),
+            (C::Transfer, self.transfer_m),
+            (C::MaxAdvance, self.max_advance_m),
+            (C::TacticalDiameter, self.tactical_diameter_m),
+            (C::TimeTo90, self.t90_s),
+            (C::TimeTo180, self.t180_s),
+            (C::MaxTransfer, self.max_transfer_m),
+            (C::SteadyRadius, self.steady_radius_m),
+            (C::SteadyDrift, self.steady_drift_rad.map(rad_to_deg)),
+            (C::SteadyYawRate, self.steady_yaw_rate_rad_s.map(rad_to_deg)),
+            (C::SteadySpeed, self.steady_speed_m_s.map(m_s_to_knots)),
+            (C::SteadySpeedRatio, ratio),
         ]
     }
 }

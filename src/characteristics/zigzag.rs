@@ -1,6 +1,6 @@
-//! Zigzag characteristics, Table 4 (definitions of MODEL.md §6).
+//! Zigzag characteristics, Table 4 (defined in docs/model.md).
 
-use super::{Column, PAST_ROOT_S};
+use super::{Characteristic, PAST_ROOT_S, Value};
 use crate::maneuver::zigzag::Zigzag;
 use crate::simulation::history::{Component, History};
 use crate::units::rad_to_deg;
@@ -63,19 +63,20 @@ impl ZigzagCharacteristics {
     }
 
     /// Table 4's columns, in seconds, degrees, metres and deg/s.
-    pub fn columns(&self) -> Vec<Column> {
+    pub fn values(&self) -> Vec<Value> {
+        use Characteristic as C;
         vec![
-            ("T_a_s", self.t_a_s),
-            ("T_b1_s", self.t_b1_s),
-            ("T_c_s", self.t_c_s),
-            ("T_r_s", self.t_r_s),
-            ("T_b2_s", self.t_b2_s),
-            ("T_s", self.period_s),
-            ("alpha_01_deg", self.overshoot1_rad.map(rad_to_deg)),
-            ("alpha_02_deg", self.overshoot2_rad.map(rad_to_deg)),
-            ("y0_max_m", self.y0_max_m),
-            ("r_max1_deg_s", self.r_max1_rad_s.map(rad_to_deg)),
-            ("r_max2_deg_s", self.r_max2_rad_s.map(rad_to_deg)),
+            (C::TimeToFirstExecute, self.t_a_s),
+            (C::FirstExecuteToCheck, self.t_b1_s),
+            (C::CheckToZeroHeading, self.t_c_s),
+            (C::ReachTime, self.t_r_s),
+            (C::SecondExecuteToCheck, self.t_b2_s),
+            (C::ZigzagPeriod, self.period_s),
+            (C::FirstOvershoot, self.overshoot1_rad.map(rad_to_deg)),
+            (C::SecondOvershoot, self.overshoot2_rad.map(rad_to_deg)),
+            (C::LargestLateralDeviation, self.y0_max_m),
+            (C::LargestYawRateToFirstCheck, self.r_max1_rad_s.map(rad_to_deg)),
+            (C::LargestYawRateToSecondCheck, self.r_max2_rad_s.map(rad_to_deg)),
         ]
     }
 }

@@ -2,14 +2,13 @@
 
 use std::path::PathBuf;
 
-use std::fmt::Write;
 
 use super::{ShipArgs, to_json};
-use crate::atomic_write::write_atomically;
-use crate::characteristics::Characteristics;
-use crate::history_csv;
-use crate::maneuver::{RunSetup, simulate};
-use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+use quadrant::atomic_write::write_atomically;
+use quadrant::characteristics::Characteristics;
+use quadrant::history_csv;
+use quadrant::maneuver::{RunSetup, simulate};
+use quadrant::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
 
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
@@ -17,7 +16,7 @@ pub struct RunArgs {
     ship: ShipArgs,
     /// Simulation condition: cprm, cprs or csrs.
     #[arg(long, value_parser = super::parse_condition)]
-    condition: crate::condition::Condition,
+    condition: quadrant::condition::Condition,
     /// zigzag:DELTA/PSI, turning:DELTA, crashback:DELTA or orders:FILE (degrees;
     /// negative rudder is starboard).
     #[arg(long, value_name = "SPEC", value_parser = super::parse_maneuver)]
@@ -41,7 +40,7 @@ pub struct RunArgs {
     svg: Option<PathBuf>,
     /// Canvas size of the plot in pixels.
     #[cfg(feature = "plot")]
-    #[arg(long, value_name = "WxH", default_value = "1800x900", value_parser = crate::plot::export::parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1800x900", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),
 }
 
@@ -59,7 +58,7 @@ pub fn run(args: RunArgs) -> Result<String, String> {
     }
     #[cfg(feature = "plot")]
     if args.png.is_some() || args.svg.is_some() {
-        use crate::plot::figures::{FigureName, LabelledRun, build};
+        use quadrant::plot::figures::{FigureName, LabelledRun, build};
         let labelled = [LabelledRun {
             label: super::plot::run_label(&args.maneuver.spec, &run),
             run: &run,
@@ -68,14 +67,18 @@ pub fn run(args: RunArgs) -> Result<String, String> {
             build(FigureName::Trajectory, &ship, &labelled),
             build(FigureName::Timeseries, &ship, &labelled),
         ];
-        crate::plot::export::write_figures(
+        quadrant::plot::export::write_figures(
             &figures,
             args.size,
             args.png.as_deref(),
             args.svg.as_deref(),
-        )?;
+        ).map_err(|e| e.to_string())?;
     }
-    let mut columns = Characteristics::of(&run).columns();
+    let mut columns: Vec<(&str, Option<f64>)> = Characteristics::of(&run)
+        .values()
+        .into_iter()
+        .map(|(c, value)| (c.key(), value))
+        .collect();
     if columns.is_empty()
         && let Some(last) = run.history.last()
     {
@@ -103,18 +106,17 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         return to_json(&object);
     }
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
+    out.push_str(&format!("{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
         ship.name,
         setup.condition,
         m_s_to_knots(setup.approach_speed_m_s),
         rps_to_rpm(run.approach.shaft_rate_rps),
-        run.approach.steam_fraction
-    );
+        run.approach.steam_fraction));
+    out.push('\n');
     for (name, value) in columns {
         let shown = value.map_or("-".to_string(), |v| format!("{v:.3}"));
-        let _ = writeln!(out, "  {name:<22} {shown:>12}");
+        out.push_str(&format!("  {name:<22} {shown:>12}"));
+        out.push('\n');
     }
     Ok(out)
 }

@@ -2,15 +2,14 @@
 //! effect on one characteristic of a maneuver; a table on stdout, optionally a CSV row
 //! per coefficient and the tornado chart as PNG and SVG.
 
-use std::fmt::Write;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
-use crate::atomic_write::write_atomically;
-use crate::sensitivity::{DEFAULT_PERCENT, PERCENT_RANGE, Sweep, SweepSpec, sweep};
+use quadrant::atomic_write::write_atomically;
+use quadrant::sensitivity::{DEFAULT_PERCENT, PERCENT_RANGE, Sweep, SweepSpec, sweep};
 
 #[derive(Debug, clap::Args)]
 pub struct SensitivityArgs {
@@ -18,7 +17,7 @@ pub struct SensitivityArgs {
     ship: ShipArgs,
     /// Simulation condition: cprm, cprs or csrs.
     #[arg(long, value_parser = parse_condition)]
-    condition: crate::condition::Condition,
+    condition: quadrant::condition::Condition,
     /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees; negative rudder is
     /// starboard).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
@@ -45,7 +44,7 @@ pub struct SensitivityArgs {
     bars: u16,
     /// Canvas size of the chart in pixels.
     #[cfg(feature = "plot")]
-    #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = crate::plot::export::parse_size)]
+    #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),
 }
 
@@ -91,13 +90,13 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
     #[cfg(feature = "plot")]
     if args.png.is_some() || args.svg.is_some() {
         let figure =
-            crate::plot::figures::tornado::figure(&result, &context, usize::from(args.bars));
-        crate::plot::export::write_figures(
+            quadrant::plot::figures::tornado::figure(&result, &context, usize::from(args.bars));
+        quadrant::plot::export::write_figures(
             &[figure],
             args.size,
             args.png.as_deref(),
             args.svg.as_deref(),
-        )?;
+        ).map_err(|e| e.to_string())?;
     }
     Ok(table(&result, &context))
 }
@@ -166,31 +165,24 @@ fn write_csv(result: &Sweep, path: &Path) -> Result<(), String> {
 fn table(result: &Sweep, context: &str) -> String {
     let p = result.percent;
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "{context}: {} = {:.4} unperturbed; each coefficient moved by -{p} % and +{p} %",
-        result.title, result.base
-    );
-    let _ = writeln!(
-        out,
-        "  {:<22} {:<26} {:>12} {:>12}",
+    out.push_str(&format!("{context}: {} = {:.4} unperturbed; each coefficient moved by -{p} % and +{p} %",
+        result.characteristic.label(), result.base));
+    out.push('\n');
+    out.push_str(&format!("  {:<22} {:<26} {:>12} {:>12}",
         "coefficient",
         "group",
         format!("at -{p} %"),
-        format!("at +{p} %")
-    );
+        format!("at +{p} %")));
+    out.push('\n');
     let change = |value: Option<f64>| value.map_or("-".to_string(), |v| format!("{v:+.3} %"));
     for row in &result.rows {
-        let _ = write!(
-            out,
-            "  {:<22} {:<26} {:>12} {:>12}",
+        out.push_str(&format!("  {:<22} {:<26} {:>12} {:>12}",
             row.symbol,
             row.group.title(),
             change(row.minus.change_percent(result.base)),
-            change(row.plus.change_percent(result.base)),
-        );
+            change(row.plus.change_percent(result.base))));
         if let Some(error) = row.error(p) {
-            let _ = write!(out, "  ({error})");
+            out.push_str(&format!("  ({error})"));
         }
         out.push('\n');
     }

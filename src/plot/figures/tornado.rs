@@ -61,11 +61,8 @@ pub fn figure(sweep: &Sweep, context: &str, bars: usize) -> Figure {
     let rows = shown(sweep, bars.max(1));
     let count = rows.len();
     let p = sweep.percent;
-    // "tactical diameter (m)" without its unit: the axis is in %.
-    let quantity = sweep
-        .title
-        .rsplit_once(" (")
-        .map_or(sweep.title, |(words, _)| words);
+    // Without its unit: the axis is in %.
+    let quantity = sweep.characteristic.quantity();
     let mut panel = Panel::new(
         caption(sweep, count),
         Axis::new(format!("change of {quantity} (%)")),
@@ -116,12 +113,8 @@ fn caption(sweep: &Sweep, count: usize) -> String {
         .iter()
         .filter_map(|row| row.effect_percent(sweep.base))
         .collect();
-    // "tactical diameter (m)": the unit in the parentheses, none for "(-)".
-    let unit = sweep
-        .title
-        .rsplit_once(" (")
-        .map_or("", |(_, unit)| unit.trim_end_matches(')'));
-    let unit = if unit == "-" || unit.is_empty() {
+    let unit = sweep.characteristic.unit();
+    let unit = if unit == "-" {
         String::new()
     } else {
         format!(" {unit}")
@@ -183,6 +176,7 @@ pub fn bar_point(sweep: &Sweep, bars: usize, rank: usize) -> Option<[f64; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::characteristics::Characteristic;
     use crate::coefficients::Group;
     use crate::condition::Condition;
     use crate::plot::layout::layout;
@@ -210,8 +204,7 @@ mod tests {
         Sweep {
             ship_name: "test".into(),
             condition: Condition::Csrs,
-            characteristic: "tactical_diameter_m",
-            title: "tactical diameter (m)",
+            characteristic: Characteristic::TacticalDiameter,
             percent: 10.0,
             base: 200.0,
             rows: vec![
