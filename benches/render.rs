@@ -31,6 +31,7 @@ fn line_mesh() -> Mesh {
         })
         .collect();
     let mut mesh = Mesh {
+        skipped_shapes: 0,
         width_px: WIDTH,
         height_px: HEIGHT,
         background: [1.0; 4],
@@ -78,6 +79,7 @@ fn render(c: &mut Criterion) {
     eprintln!("adapter: {}", renderer.adapter_info());
     let mesh = line_mesh();
     let empty = Mesh {
+        skipped_shapes: 0,
         vertices: Vec::new(),
         indices: Vec::new(),
         ..mesh.clone()

@@ -324,6 +324,7 @@ mod tests {
         let (device, queue) = renderer.device_and_queue();
         let pipeline = PlotPipeline::new(device, wgpu::TextureFormat::Rgba8Unorm, 1);
         let empty = Mesh {
+            skipped_shapes: 0,
             width_px: 10,
             height_px: 10,
             ..Mesh::default()
@@ -337,6 +338,7 @@ mod tests {
             color: [1.0; 4],
         };
         let mesh = Mesh {
+            skipped_shapes: 0,
             vertices: vec![vertex; 3],
             indices: vec![0, 1, 2, 0],
             ..empty.clone()
@@ -358,6 +360,7 @@ mod tests {
 
         // Indices without vertices draw nothing either.
         let dangling = Mesh {
+            skipped_shapes: 0,
             indices: vec![0, 1, 2],
             ..empty
         };

@@ -20,6 +20,9 @@ pub struct Mesh {
     pub background: [f32; 4],
     pub vertices: Vec<Vertex>,
     pub indices: Vec<u32>,
+    /// Shapes the tessellator rejected (a degenerate dash, a glyph lyon cannot fill):
+    /// drawn as nothing, with no partial triangles left behind.
+    pub skipped_shapes: usize,
 }
 
 impl Mesh {
@@ -46,6 +49,7 @@ impl Mesh {
                 corner(0.0, h),
             ],
             indices: vec![0, 1, 2, 0, 2, 3],
+            skipped_shapes: 0,
         }
     }
 }

@@ -424,6 +424,7 @@ mod tests {
         let color = [1.0; 4];
         let corners = [[0.0, 0.0], [8.0, 0.0], [8.0, 8.0], [0.0, 8.0]];
         Mesh {
+            skipped_shapes: 0,
             width_px: 32,
             height_px: 32,
             background: [0.0, 0.0, 0.0, 1.0],

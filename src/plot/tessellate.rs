@@ -8,7 +8,7 @@ use lyon::math::point;
 use lyon::path::Path;
 use lyon::tessellation::{
     BuffersBuilder, FillOptions, FillRule, FillTessellator, FillVertex, LineCap, LineJoin,
-    StrokeOptions, StrokeTessellator, StrokeVertex, VertexBuffers,
+    StrokeOptions, StrokeTessellator, StrokeVertex, TessellationResult, VertexBuffers,
 };
 
 use super::color::Color;
@@ -100,7 +100,12 @@ fn glyph_mesh(
     // TrueType outlines wind their holes the other way: non-zero fill.
     let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(FillRule::NonZero);
     let mut sink = BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array());
-    let _ = filler.tessellate_path(&glyph_path(font, glyph, size_px), &options, &mut sink);
+    let path = glyph_path(font, glyph, size_px);
+    if filler.tessellate_path(&path, &options, &mut sink).is_err() {
+        // A glyph lyon cannot fill shows as a gap, not as a stray partial outline.
+        buffers.vertices.clear();
+        buffers.indices.clear();
+    }
     let mesh = Arc::new(GlyphMesh {
         positions: buffers.vertices,
         indices: buffers.indices,
@@ -148,6 +153,7 @@ pub fn tessellate(scene: &Scene) -> Mesh {
     let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
     let mut stroker = StrokeTessellator::new();
     let mut filler = FillTessellator::new();
+    let mut skipped_shapes = 0;
     for item in &scene.items {
         match item {
             Item::Stroke {
@@ -182,17 +188,20 @@ pub fn tessellate(scene: &Scene) -> Mesh {
                     let Some(path) = polyline_path(&piece, whole) else {
                         continue;
                     };
-                    let mut sink = BuffersBuilder::new(&mut buffers, |v: StrokeVertex| Vertex {
-                        position_px: v.position().to_array(),
-                        color: rgba,
+                    let drawn = without_partial_output(&mut buffers, |buffers| {
+                        let mut sink = BuffersBuilder::new(buffers, |v: StrokeVertex| Vertex {
+                            position_px: v.position().to_array(),
+                            color: rgba,
+                        });
+                        stroker.tessellate_path(&path, &options, &mut sink)
                     });
-                    // A degenerate piece only draws nothing.
-                    let _ = stroker.tessellate_path(&path, &options, &mut sink);
+                    skipped_shapes += usize::from(drawn.is_err());
                 }
             }
             Item::Fill { points, color } => {
                 if let Some(path) = polyline_path(points, true) {
-                    fill(&mut filler, &mut buffers, &path, *color, FillRule::EvenOdd);
+                    let drawn = fill(&mut filler, &mut buffers, &path, *color, FillRule::EvenOdd);
+                    skipped_shapes += usize::from(drawn.is_err());
                 }
             }
             Item::Text {
@@ -223,7 +232,24 @@ pub fn tessellate(scene: &Scene) -> Mesh {
         background: scene.background.to_f32(),
         vertices: buffers.vertices,
         indices: buffers.indices,
+        skipped_shapes,
     }
+}
+
+/// Runs one shape's tessellation into `buffers`. lyon may fail part-way through a
+/// degenerate path; then the shape's partial triangles are taken out again, so that it
+/// draws as nothing rather than as a fragment.
+fn without_partial_output(
+    buffers: &mut VertexBuffers<Vertex, u32>,
+    tessellate: impl FnOnce(&mut VertexBuffers<Vertex, u32>) -> TessellationResult,
+) -> TessellationResult {
+    let (vertices, indices) = (buffers.vertices.len(), buffers.indices.len());
+    let result = tessellate(buffers);
+    if result.is_err() {
+        buffers.vertices.truncate(vertices);
+        buffers.indices.truncate(indices);
+    }
+    result
 }
 
 fn fill(
@@ -232,14 +258,16 @@ fn fill(
     path: &Path,
     color: Color,
     rule: FillRule,
-) {
+) -> TessellationResult {
     let rgba = color.to_f32();
     let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(rule);
-    let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
-        position_px: v.position().to_array(),
-        color: rgba,
-    });
-    let _ = filler.tessellate_path(path, &options, &mut sink);
+    without_partial_output(buffers, |buffers| {
+        let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
+            position_px: v.position().to_array(),
+            color: rgba,
+        });
+        filler.tessellate_path(path, &options, &mut sink)
+    })
 }
 
 #[cfg(test)]

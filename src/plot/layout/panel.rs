@@ -1,0 +1,281 @@
+//! Drawing one laid-out panel: frame, grid, ticks, series, shapes, annotations and the
+//! legend, in pixel space.
+
+use super::{Metrics, PanelLayout, fitting_size, stroke, stroke_clipped, text, text_width};
+use crate::plot::clip::{Rect, clip_polygon};
+use crate::plot::color::Color;
+use crate::plot::figure::{Axis, Dash, LegendPosition, LineStyle, Panel};
+use crate::plot::scene::{Anchor, Item};
+use crate::plot::simplify::{TOLERANCE_PX as SIMPLIFY_TOLERANCE_PX, simplify_runs};
+use crate::plot::ticks::{Ticks, format_tick, ticks, ticks_every};
+
+pub(super) fn draw_panel(
+    items: &mut Vec<Item>,
+    panel: &Panel,
+    placed: &PanelLayout,
+    m: &Metrics,
+    show_x_labels: bool,
+    targets: (usize, usize),
+) {
+    let s = m.scale;
+    let r = placed.rect;
+    let axis_ticks =
+        |axis: &Axis, range: [f64; 2], target: usize| match axis.tick_step {
+            Some(step) => ticks_every(range[0], range[1], step, target),
+            None => ticks(range[0], range[1], target),
+        };
+    let x_ticks = axis_ticks(&panel.x, placed.x_range, targets.0);
+    let y_ticks = if panel.y.categories.is_empty() {
+        axis_ticks(&panel.y, placed.y_range, targets.1)
+    } else {
+        let values = panel.y.categories.iter().map(|(v, _)| *v).collect();
+        Ticks {
+            values,
+            step: 1.0,
+            decimals: 0,
+        }
+    };
+    // The y tick labels: the categories' names, or the tick values.
+    let y_labels: Vec<(f64, String)> = if panel.y.categories.is_empty() {
+        y_ticks
+            .values
+            .iter()
+            .map(|&v| (v, format_tick(v, y_ticks.decimals)))
+            .collect()
+    } else {
+        panel.y.categories.clone()
+    };
+    let grid = |items: &mut Vec<Item>, ticks: &Ticks, vertical: bool| {
+        for &v in &ticks.values {
+            let (a, b) = if vertical {
+                let x = placed.to_px([v, 0.0])[0];
+                ([x, r.top], [x, r.bottom])
+            } else {
+                let y = placed.to_px([0.0, v])[1];
+                ([r.left, y], [r.right, y])
+            };
+            stroke(items, vec![a, b], false, Color::GRID, 1.0 * s, Dash::Solid);
+        }
+    };
+    grid(items, &x_ticks, true);
+    grid(items, &y_ticks, false);
+
+    for (level, style) in &panel.reference_lines {
+        let a = placed.to_px([placed.x_range[0], *level]);
+        let b = placed.to_px([placed.x_range[1], *level]);
+        stroke_clipped(items, &[a, b], &r, style, s);
+    }
+    for shape in &panel.shapes {
+        let px: Vec<[f64; 2]> = shape.points.iter().map(|p| placed.to_px(*p)).collect();
+        let clipped = clip_polygon(&px, &r);
+        if clipped.len() >= 3 {
+            items.push(Item::Fill {
+                points: clipped,
+                color: shape.fill,
+            });
+        }
+        if let Some(outline) = &shape.outline {
+            let mut closed = px.clone();
+            closed.extend(px.first().copied());
+            stroke_clipped(items, &closed, &r, outline, s);
+        }
+    }
+    for series in &panel.series {
+        let px: Vec<[f64; 2]> = series.points.iter().map(|p| placed.to_px(*p)).collect();
+        for run in simplify_runs(&px, SIMPLIFY_TOLERANCE_PX) {
+            stroke_clipped(items, &run, &r, &series.style, s);
+        }
+    }
+    for arrow in &panel.arrows {
+        draw_arrow(items, placed, arrow.from, arrow.to, &arrow.style, s);
+        let tail = placed.to_px(arrow.from);
+        text(
+            items,
+            &arrow.label,
+            [tail[0] + 4.0 * s, tail[1] - 4.0 * s],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
+    }
+
+    // Frame, tick marks and labels.
+    stroke(items, r.corners(), true, Color::AXIS, 1.2 * s, Dash::Solid);
+    let tick_length = 5.0 * s;
+    for &v in &x_ticks.values {
+        let x = placed.to_px([v, 0.0])[0];
+        stroke(
+            items,
+            vec![[x, r.bottom], [x, r.bottom - tick_length]],
+            false,
+            Color::AXIS,
+            1.2 * s,
+            Dash::Solid,
+        );
+        if show_x_labels {
+            let label = format_tick(v, x_ticks.decimals);
+            text(
+                items,
+                &label,
+                [x, r.bottom + 1.3 * m.tick_px],
+                m.tick_px,
+                Anchor::Middle,
+                0.0,
+            );
+        }
+    }
+    let mut widest = 0.0f64;
+    for (v, label) in &y_labels {
+        let y = placed.to_px([0.0, *v])[1];
+        stroke(
+            items,
+            vec![[r.left, y], [r.left + tick_length, y]],
+            false,
+            Color::AXIS,
+            1.2 * s,
+            Dash::Solid,
+        );
+        widest = widest.max(text_width(label, m.tick_px));
+        text(
+            items,
+            label,
+            [r.left - 0.5 * m.tick_px, y + 0.35 * m.tick_px],
+            m.tick_px,
+            Anchor::End,
+            0.0,
+        );
+    }
+    if show_x_labels {
+        let position = [
+            0.5 * (r.left + r.right),
+            r.bottom + 1.4 * m.tick_px + 1.5 * m.label_px,
+        ];
+        text(
+            items,
+            &panel.x.label,
+            position,
+            m.label_px,
+            Anchor::Middle,
+            0.0,
+        );
+    }
+    let y_label_x = r.left - 0.5 * m.tick_px - widest - 0.6 * m.label_px;
+    text(
+        items,
+        &panel.y.label,
+        [y_label_x, 0.5 * (r.top + r.bottom)],
+        m.label_px,
+        Anchor::Middle,
+        -90.0,
+    );
+    text(
+        items,
+        &panel.title,
+        [0.5 * (r.left + r.right), r.top - 0.6 * m.panel_title_px],
+        fitting_size(&panel.title, m.panel_title_px, r.width()),
+        Anchor::Middle,
+        0.0,
+    );
+    draw_legend(items, panel, &r, m);
+}
+
+fn draw_arrow(
+    items: &mut Vec<Item>,
+    placed: &PanelLayout,
+    from: [f64; 2],
+    to: [f64; 2],
+    style: &LineStyle,
+    s: f64,
+) {
+    let (a, b) = (placed.to_px(from), placed.to_px(to));
+    let length = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+    if length.is_nan() || length <= 0.0 {
+        return;
+    }
+    let direction = [(b[0] - a[0]) / length, (b[1] - a[1]) / length];
+    let head = (10.0 * s).min(0.5 * length);
+    let base = [b[0] - direction[0] * head, b[1] - direction[1] * head];
+    let normal = [-direction[1] * 0.4 * head, direction[0] * 0.4 * head];
+    stroke_clipped(items, &[a, base], &placed.rect, style, s);
+    let head = vec![
+        b,
+        [base[0] + normal[0], base[1] + normal[1]],
+        [base[0] - normal[0], base[1] - normal[1]],
+    ];
+    let clipped = clip_polygon(&head, &placed.rect);
+    if clipped.len() >= 3 {
+        items.push(Item::Fill {
+            points: clipped,
+            color: style.color,
+        });
+    }
+}
+
+fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
+    let entries: Vec<_> = panel
+        .series
+        .iter()
+        .filter(|s| !s.label.is_empty())
+        .collect();
+    if entries.is_empty() || panel.legend == LegendPosition::None {
+        return;
+    }
+    let s = m.scale;
+    let row = 1.5 * m.tick_px;
+    let sample = 32.0 * s;
+    let pad = 8.0 * s;
+    let widest = entries
+        .iter()
+        .map(|e| text_width(&e.label, m.tick_px))
+        .fold(0.0, f64::max);
+    let width = pad + sample + pad + widest + pad;
+    let height = pad + row * entries.len() as f64 + 0.3 * pad;
+    let inset = 10.0 * s;
+    let left = match panel.legend {
+        LegendPosition::TopLeft | LegendPosition::BottomLeft => r.left + inset,
+        _ => r.right - inset - width,
+    };
+    let top = match panel.legend {
+        LegendPosition::BottomLeft | LegendPosition::BottomRight => r.bottom - inset - height,
+        _ => r.top + inset,
+    };
+    let frame = Rect {
+        left,
+        top,
+        right: left + width,
+        bottom: top + height,
+    };
+    items.push(Item::Fill {
+        points: frame.corners(),
+        color: Color::WHITE.with_alpha(235),
+    });
+    stroke(
+        items,
+        frame.corners(),
+        true,
+        Color::rgb(170, 170, 170),
+        1.0 * s,
+        Dash::Solid,
+    );
+    for (i, entry) in entries.iter().enumerate() {
+        let baseline = top + pad + row * i as f64 + 0.75 * m.tick_px;
+        let middle = baseline - 0.35 * m.tick_px;
+        let style = entry.style;
+        stroke(
+            items,
+            vec![[left + pad, middle], [left + pad + sample, middle]],
+            false,
+            style.color,
+            style.width * s,
+            style.dash,
+        );
+        text(
+            items,
+            &entry.label,
+            [left + 2.0 * pad + sample, baseline],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
+    }
+}
