@@ -9,19 +9,34 @@ use tempfile::NamedTempFile;
 
 /// Replaces the contents of `path` with `bytes` atomically. The temporary
 /// file lives in the target's directory because a rename cannot cross file
-/// systems. An existing target keeps its permissions.
+/// systems. An existing target keeps its permissions. An error says what went
+/// wrong without naming the temporary file, which the user never asked for.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let dir = parent_dir(path);
-    let mut tmp = NamedTempFile::new_in(dir)?;
-    tmp.write_all(bytes)?;
+    let mut tmp = NamedTempFile::new_in(dir).map_err(without_path)?;
+    tmp.write_all(bytes).map_err(without_path)?;
     match std::fs::metadata(path) {
-        Ok(meta) => tmp.as_file().set_permissions(meta.permissions())?,
-        Err(_) => set_new_file_permissions(tmp.as_file())?,
+        Ok(meta) => tmp.as_file().set_permissions(meta.permissions()),
+        Err(_) => set_new_file_permissions(tmp.as_file()),
     }
-    tmp.as_file().sync_all()?;
-    tmp.persist(path).map_err(|e| e.error)?;
+    .map_err(without_path)?;
+    tmp.as_file().sync_all().map_err(without_path)?;
+    tmp.persist(path).map_err(|e| without_path(e.error))?;
     sync_dir(dir);
     Ok(())
+}
+
+/// The error without the temporary file's path that `tempfile` appends to its
+/// message ("... at path \"/dir/.tmpXXXXXX\""): the user asked for another file.
+fn without_path(error: std::io::Error) -> std::io::Error {
+    if error.raw_os_error().is_some() {
+        return error;
+    }
+    let message = error.to_string();
+    match message.split_once(" at path ") {
+        Some((cause, _)) => std::io::Error::new(error.kind(), cause.to_string()),
+        None => error,
+    }
 }
 
 /// A new file is readable by all, like one made by an editor (the temporary file
@@ -34,7 +49,7 @@ fn set_new_file_permissions(file: &std::fs::File) -> std::io::Result<()> {
     }
     #[cfg(not(unix))]
     {
-        let _ = file;
+        let _unused = file;
         Ok(())
     }
 }
@@ -47,15 +62,16 @@ fn parent_dir(path: &Path) -> &Path {
     }
 }
 
-/// Makes the rename itself durable. Best effort: some platforms and file
-/// systems cannot sync a directory, and the data is already safely written.
+/// Makes the rename itself durable, as far as the platform allows. By now the data
+/// is synced and renamed into place, so a failure here is not reported: it would call
+/// a written file unwritten, and some file systems cannot sync a directory at all.
 fn sync_dir(dir: &Path) {
     #[cfg(unix)]
     if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
+        d.sync_all().ok();
     }
     #[cfg(not(unix))]
-    let _ = dir;
+    let _unused = dir;
 }
 
 #[cfg(test)]
@@ -67,6 +83,20 @@ mod tests {
         assert_eq!(parent_dir(Path::new("ship.toml")), Path::new("."));
         assert_eq!(parent_dir(Path::new("ships/ship.toml")), Path::new("ships"));
         assert_eq!(parent_dir(Path::new("/ship.toml")), Path::new("/"));
+    }
+
+    #[test]
+    fn an_error_names_no_temporary_file() {
+        let dir = match tempfile::tempdir() {
+            Ok(d) => d,
+            Err(e) => panic!("{e}"),
+        };
+        let path = dir.path().join("missing-dir").join("x.png");
+        let message = match write_atomically(&path, b"data") {
+            Ok(()) => panic!("wrote into a missing directory"),
+            Err(e) => e.to_string(),
+        };
+        assert_eq!(message, "No such file or directory (os error 2)");
     }
 
     #[test]

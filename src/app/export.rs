@@ -16,11 +16,11 @@ use crate::ship::io::save_ship_file;
 pub const PNG_SIZES: [(u32, u32); 4] = [(1200, 800), (1920, 1080), (2400, 1600), (3000, 2000)];
 
 pub fn figures_png(figures: &[Figure], size: (u32, u32), path: &Path) -> Result<(), String> {
-    write_figures(figures, size, Some(path), None)
+    write_figures(figures, size, Some(path), None).map_err(|e| e.to_string())
 }
 
 pub fn figures_svg(figures: &[Figure], size: (u32, u32), path: &Path) -> Result<(), String> {
-    write_figures(figures, size, None, Some(path))
+    write_figures(figures, size, None, Some(path)).map_err(|e| e.to_string())
 }
 
 pub fn history_csv(run: &ManeuverRun, path: &Path) -> Result<(), String> {

@@ -3,10 +3,10 @@
 use std::path::PathBuf;
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
-use crate::condition::Condition;
-use crate::maneuver::{ManeuverRun, RunSetup, simulate};
-use crate::plot::export::{parse_size, write_figures};
-use crate::plot::figures::{FigureName, LabelledRun, build};
+use quadrant::condition::Condition;
+use quadrant::maneuver::{ManeuverRun, RunSetup, simulate};
+use quadrant::plot::export::{parse_size, write_figures};
+use quadrant::plot::figures::{FigureName, LabelledRun, build};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
@@ -66,6 +66,7 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
         })
         .collect();
     let figure = build(args.figure, &ship, &labelled);
-    write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())?;
+    write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())
+        .map_err(|e| e.to_string())?;
     Ok(String::new())
 }

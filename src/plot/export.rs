@@ -1,11 +1,13 @@
 //! Figure export: one layout drawn offscreen by the GPU into a PNG, and written as SVG.
 //! Both files are written atomically.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
 
 use super::figure::Figure;
 use super::layout::{Layout, layout, layout_row};
-use super::offscreen::OffscreenRenderer;
+use super::offscreen::{OffscreenRenderer, RenderError};
 use super::png_export::encode_png;
 use super::svg::to_svg;
 use super::tessellate::tessellate;
@@ -15,13 +17,26 @@ use crate::atomic_write::write_atomically;
 pub const MIN_SIZE_PX: u32 = 64;
 pub const MAX_SIZE_PX: u32 = 8192;
 
+/// Why a figure could not be exported.
+#[derive(Debug, Error)]
+pub enum ExportError {
+    #[error(transparent)]
+    Render(#[from] RenderError),
+    #[error("{}: cannot write: {source}", path.display())]
+    Write {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+}
+
+/// A canvas size that is not `WxH` within [`MIN_SIZE_PX`]..=[`MAX_SIZE_PX`].
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("`{0}` is not a size WxH with W and H from {MIN_SIZE_PX} to {MAX_SIZE_PX}, e.g. 1200x800")]
+pub struct SizeError(String);
+
 /// Parses `WxH` (e.g. `1200x800`).
-pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
-    let invalid = || {
-        format!(
-            "`{text}` is not a size WxH with W and H from {MIN_SIZE_PX} to {MAX_SIZE_PX}, e.g. 1200x800"
-        )
-    };
+pub fn parse_size(text: &str) -> Result<(u32, u32), SizeError> {
+    let invalid = || SizeError(text.to_string());
     let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(invalid)?;
     let w: u32 = w.trim().parse().map_err(|_| invalid())?;
     let h: u32 = h.trim().parse().map_err(|_| invalid())?;
@@ -33,11 +48,9 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), String> {
 }
 
 /// The laid-out figure as PNG bytes, rendered by `renderer`.
-pub fn png_bytes(renderer: &mut OffscreenRenderer, placed: &Layout) -> Result<Vec<u8>, String> {
-    let image = renderer
-        .render(&tessellate(&placed.scene))
-        .map_err(|e| e.to_string())?;
-    encode_png(&image).map_err(|e| e.to_string())
+pub fn png_bytes(renderer: &mut OffscreenRenderer, placed: &Layout) -> Result<Vec<u8>, RenderError> {
+    let image = renderer.render(&tessellate(&placed.scene))?;
+    encode_png(&image)
 }
 
 /// Writes figures, side by side on one canvas, as PNG and/or SVG.
@@ -46,19 +59,22 @@ pub fn write_figures(
     size: (u32, u32),
     png: Option<&Path>,
     svg: Option<&Path>,
-) -> Result<(), String> {
+) -> Result<(), ExportError> {
     let placed = match figures {
         [one] => layout(one, size.0, size.1),
         many => layout_row(many, size.0, size.1),
     };
     let write = |path: &Path, bytes: &[u8]| {
-        write_atomically(path, bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+        write_atomically(path, bytes).map_err(|source| ExportError::Write {
+            path: path.to_path_buf(),
+            source,
+        })
     };
     if let Some(path) = svg {
         write(path, to_svg(&placed.scene).as_bytes())?;
     }
     if let Some(path) = png {
-        let mut renderer = OffscreenRenderer::new().map_err(|e| e.to_string())?;
+        let mut renderer = OffscreenRenderer::new()?;
         write(path, &png_bytes(&mut renderer, &placed)?)?;
     }
     Ok(())
@@ -73,7 +89,7 @@ mod tests {
         assert_eq!(parse_size("1200x800"), Ok((1200, 800)));
         assert_eq!(parse_size(" 3000X2000 "), Ok((3000, 2000)));
         for bad in ["1200", "0x800", "12x8", "99999x800", "axb", "1200x-5"] {
-            let message = parse_size(bad).err().unwrap_or_default();
+            let message = parse_size(bad).err().map(|e| e.to_string()).unwrap_or_default();
             assert!(
                 message.contains(bad.trim()) && message.contains("WxH"),
                 "{bad}: {message}"

@@ -1,7 +1,6 @@
 //! SVG export of a [`Scene`]: vector strokes with the same dash patterns, filled
 //! polygons, and real text (selectable and searchable in a report).
 
-use std::fmt::Write;
 
 use super::dash::dash_lengths_px;
 use super::figure::Dash;
@@ -49,16 +48,13 @@ fn points(points: &[[f64; 2]]) -> String {
 pub fn to_svg(scene: &Scene) -> String {
     let (w, h) = (scene.width_px, scene.height_px);
     let mut out = String::new();
-    let _ = writeln!(out, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
-    );
-    let _ = writeln!(
-        out,
-        r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
-        scene.background.hex()
-    );
+    out.push_str(&format!(r#"<?xml version="1.0" encoding="UTF-8"?>"#));
+    out.push('\n');
+    out.push_str(&format!(r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#));
+    out.push('\n');
+    out.push_str(&format!(r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
+        scene.background.hex()));
+    out.push('\n');
     for item in &scene.items {
         match item {
             Item::Stroke {
@@ -81,23 +77,19 @@ pub fn to_svg(scene: &Scene) -> String {
                 } else {
                     "butt"
                 };
-                let _ = writeln!(
-                    out,
-                    r#"<{element} points="{}" fill="none" stroke="{}" stroke-opacity="{}" stroke-width="{}" stroke-linejoin="round" stroke-linecap="{cap}"{dasharray}/>"#,
+                out.push_str(&format!(r#"<{element} points="{}" fill="none" stroke="{}" stroke-opacity="{}" stroke-width="{}" stroke-linejoin="round" stroke-linecap="{cap}"{dasharray}/>"#,
                     points(pts),
                     color.hex(),
                     number(color.opacity()),
-                    number(*width_px),
-                );
+                    number(*width_px)));
+                out.push('\n');
             }
             Item::Fill { points: pts, color } => {
-                let _ = writeln!(
-                    out,
-                    r#"<polygon points="{}" fill="{}" fill-opacity="{}" fill-rule="evenodd"/>"#,
+                out.push_str(&format!(r#"<polygon points="{}" fill="{}" fill-opacity="{}" fill-rule="evenodd"/>"#,
                     points(pts),
                     color.hex(),
-                    number(color.opacity()),
-                );
+                    number(color.opacity())));
+                out.push('\n');
             }
             Item::Text {
                 text,
@@ -118,13 +110,11 @@ pub fn to_svg(scene: &Scene) -> String {
                 } else {
                     format!(r#" transform="rotate({} {x} {y})""#, number(*rotation_deg))
                 };
-                let _ = writeln!(
-                    out,
-                    r#"<text x="{x}" y="{y}" font-family="{SVG_FONT_FAMILY}" font-size="{}" text-anchor="{anchor}" fill="{}"{rotate}>{}</text>"#,
+                out.push_str(&format!(r#"<text x="{x}" y="{y}" font-family="{SVG_FONT_FAMILY}" font-size="{}" text-anchor="{anchor}" fill="{}"{rotate}>{}</text>"#,
                     number(*size_px),
                     color.hex(),
-                    escape(text),
-                );
+                    escape(text)));
+                out.push('\n');
             }
         }
     }
