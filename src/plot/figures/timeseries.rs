@@ -217,7 +217,7 @@ mod tests {
         assert!(last(0)[1] < -30.0);
         assert!(last(1)[1] > 0.0);
         assert!((figure.panels[3].series[0].points[0][1] - 15.0).abs() < 1e-9);
-        // n in rpm at the model self-propulsion point (about 99 RPM, MODEL.md Sect. 5).
+        // n in rpm at the model self-propulsion point (about 99 RPM, docs/model.md §12).
         assert!((figure.panels[5].series[0].points[0][1] - 99.1).abs() < 0.5);
         // In a starboard turn the drift angle is positive (beta = atan2(-v, u)).
         assert!(last(4)[1] > 0.0);
