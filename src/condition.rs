@@ -47,6 +47,15 @@ impl Condition {
             Condition::Csrs => "CSRS",
         }
     }
+
+    /// What the condition holds: the engine's control, the resistance and wake's scale.
+    pub fn description(self) -> &'static str {
+        match self {
+            Condition::Cprm => "constant propeller rate, model resistance and wake",
+            Condition::Cprs => "constant propeller rate, ship resistance and wake",
+            Condition::Csrs => "constant steam rate, ship resistance and wake; Eq. (7)",
+        }
+    }
 }
 
 impl fmt::Display for Condition {
@@ -79,5 +88,24 @@ mod tests {
             Condition::Csrs.engine_control(),
             EngineControl::ConstantSteam
         );
+    }
+
+    #[test]
+    fn descriptions_agree_with_the_scale_and_the_engine_control() {
+        for c in Condition::ALL {
+            let text = c.description();
+            let scale = match c.scale() {
+                Scale::Model => "model resistance",
+                Scale::Ship => "ship resistance",
+            };
+            let engine = match c.engine_control() {
+                EngineControl::ConstantRate => "constant propeller rate",
+                EngineControl::ConstantSteam => "constant steam rate",
+            };
+            assert!(
+                text.contains(scale) && text.starts_with(engine),
+                "{c}: {text}"
+            );
+        }
     }
 }
