@@ -251,6 +251,27 @@ pub fn validate_with(
     })
 }
 
+/// The ship of the paper's tables (the name in `ships/tanker.toml`).
+pub const PAPER_SHIP_NAME: &str = "HSVA tanker (model 2507)";
+/// The approach speed of every row of Tables 4 and 5, in knots.
+pub const PAPER_SPEED_KN: f64 = 15.0;
+
+/// The paper's printed characteristics for a run, where they apply: the paper's
+/// tanker at its 15 kn approach speed, in a condition and maneuver that Table 4 or
+/// Table 5 has a row for. None for any other ship, speed, condition or maneuver.
+pub fn paper_reference(
+    ship_name: &str,
+    approach_speed_kn: f64,
+    condition: Condition,
+    maneuver: &Maneuver,
+) -> Option<Vec<(String, f64)>> {
+    let applies = ship_name == PAPER_SHIP_NAME && (approach_speed_kn - PAPER_SPEED_KN).abs() < 1e-9;
+    if !applies {
+        return None;
+    }
+    paper_values(condition, maneuver)
+}
+
 /// The paper's printed characteristics for a maneuver of the tanker at 15 kn, where
 /// Table 4 or Table 5 has that row.
 pub fn paper_values(condition: Condition, maneuver: &Maneuver) -> Option<Vec<(String, f64)>> {
@@ -309,5 +330,26 @@ mod tests {
             rudder_angle_rad: 7f64.to_radians(),
         });
         assert!(paper_values(Condition::Csrs, &odd).is_none());
+    }
+
+    #[test]
+    fn the_paper_applies_to_its_tanker_at_15_kn_only() {
+        let turn = Maneuver::Turning(Turning {
+            rudder_angle_rad: (-35f64).to_radians(),
+        });
+        let tanker = crate::ship::io::bundled_tanker().expect("the bundled tanker loads");
+        assert_eq!(tanker.name, PAPER_SHIP_NAME);
+        assert_eq!(tanker.approach_speed_kn, PAPER_SPEED_KN);
+        let values = paper_reference(&tanker.name, 15.0, Condition::Csrs, &turn);
+        assert_eq!(values, paper_values(Condition::Csrs, &turn));
+        assert!(values.is_some());
+        assert!(paper_reference(&tanker.name, 14.0, Condition::Csrs, &turn).is_none());
+        assert!(paper_reference("Mariner", 15.0, Condition::Csrs, &turn).is_none());
+        let zigzag = Maneuver::Zigzag(Zigzag {
+            rudder_angle_rad: 20f64.to_radians(),
+            heading_switch_rad: 20f64.to_radians(),
+        });
+        assert!(paper_reference(PAPER_SHIP_NAME, 15.0, Condition::Cprm, &zigzag).is_some());
+        assert!(paper_reference(PAPER_SHIP_NAME, 15.0, Condition::Cprs, &zigzag).is_none());
     }
 }
