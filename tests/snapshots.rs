@@ -39,10 +39,7 @@ fn runs(specs: &[&str]) -> Vec<(String, ManeuverRun)> {
 fn figure(name: FigureName, runs: &[(String, ManeuverRun)]) -> Figure {
     let labelled: Vec<LabelledRun> = runs
         .iter()
-        .map(|(label, run)| LabelledRun {
-            label: label.clone(),
-            run,
-        })
+        .map(|(label, run)| LabelledRun::new(label.clone(), run))
         .collect();
     build(name, &common::tanker(), &labelled)
 }

@@ -111,17 +111,11 @@ pub fn figures(
 ) -> Vec<Figure> {
     let mut runs = Vec::new();
     if let Some(run) = current {
-        runs.push(LabelledRun {
-            label: label.to_string(),
-            run,
-        });
+        runs.push(LabelledRun::new(label, run));
     }
     let ghost_index = runs.len();
     if let Some(run) = ghost {
-        runs.push(LabelledRun {
-            label: GHOST_LABEL.into(),
-            run,
-        });
+        runs.push(LabelledRun::new(GHOST_LABEL, run));
     }
     let with_ghost = |name: FigureName| {
         let mut figure = build(name, ship, &runs);

@@ -60,10 +60,7 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
     let labelled: Vec<LabelledRun> = runs
         .iter()
         .zip(&args.maneuver)
-        .map(|(run, arg)| LabelledRun {
-            label: run_label(&arg.spec, run),
-            run,
-        })
+        .map(|(run, arg)| LabelledRun::new(run_label(&arg.spec, run), run))
         .collect();
     let figure = build(args.figure, &ship, &labelled);
     write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())?;

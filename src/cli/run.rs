@@ -60,10 +60,10 @@ pub fn run(args: RunArgs) -> Result<String, String> {
     #[cfg(feature = "plot")]
     if args.png.is_some() || args.svg.is_some() {
         use crate::plot::figures::{FigureName, LabelledRun, build};
-        let labelled = [LabelledRun {
-            label: super::plot::run_label(&args.maneuver.spec, &run),
-            run: &run,
-        }];
+        let labelled = [LabelledRun::new(
+            super::plot::run_label(&args.maneuver.spec, &run),
+            &run,
+        )];
         let figures = [
             build(FigureName::Trajectory, &ship, &labelled),
             build(FigureName::Timeseries, &ship, &labelled),

@@ -19,11 +19,30 @@ use crate::plot::figure::Figure;
 use crate::ship::Ship;
 pub use trajectory::HullOutline;
 
-/// A run with the text the legends show for it.
+pub use style::RunStyle;
+
+/// A run with the text the legends show for it and how it is drawn.
 #[derive(Debug, Clone)]
 pub struct LabelledRun<'a> {
     pub label: String,
     pub run: &'a ManeuverRun,
+    pub style: RunStyle,
+}
+
+impl<'a> LabelledRun<'a> {
+    /// A run drawn in the series colour of its place among the runs.
+    pub fn new(label: impl Into<String>, run: &'a ManeuverRun) -> Self {
+        Self {
+            label: label.into(),
+            run,
+            style: RunStyle::Series,
+        }
+    }
+
+    /// The same run drawn in `style`.
+    pub fn with_style(self, style: RunStyle) -> Self {
+        Self { style, ..self }
+    }
 }
 
 /// The figures [`build`] knows.
@@ -176,10 +195,7 @@ mod tests {
         let ship = test_support::tanker();
         let states = [crate::model::motion::ShipState::default(); 3];
         let run = test_support::run_of_states(&ship, &states);
-        let runs = [LabelledRun {
-            label: "CPRM".to_string(),
-            run: &run,
-        }];
+        let runs = [LabelledRun::new("CPRM".to_string(), &run)];
         let trajectory = build(FigureName::Trajectory, &ship, &runs);
         assert_eq!(trajectory.panels[0].series.len(), 1);
         assert_eq!(trajectory.panels[0].series[0].label, "CPRM");

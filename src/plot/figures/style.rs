@@ -13,6 +13,51 @@ pub const TOTAL_WIDTH: f64 = 2.6;
 /// Width of a run's curve in the trajectory and time-history figures.
 pub const RUN_WIDTH: f64 = 2.0;
 
+/// The grey of a ghost run (drawn behind the others for reference).
+pub const GHOST: Color = Color::rgb(150, 150, 150);
+/// Opacity of the trajectory's hull outlines.
+pub const OUTLINE_FILL_ALPHA: u8 = 70;
+
+/// How a run is drawn in the trajectory and time-history figures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RunStyle {
+    /// Solid, in the series colour of the run's place among the runs.
+    #[default]
+    Series,
+    /// Dashed, in grey, its outlines fainter: a reference behind the other runs.
+    Ghost,
+}
+
+impl RunStyle {
+    /// The colour of the run at `index` among the runs.
+    pub fn color(self, index: usize) -> Color {
+        match self {
+            RunStyle::Series => Color::series(index),
+            RunStyle::Ghost => GHOST,
+        }
+    }
+
+    /// The run's curve.
+    pub fn line(self, index: usize) -> LineStyle {
+        LineStyle {
+            color: self.color(index),
+            width: RUN_WIDTH,
+            dash: match self {
+                RunStyle::Series => Dash::Solid,
+                RunStyle::Ghost => Dash::ShortDash,
+            },
+        }
+    }
+
+    /// The fill of the run's hull outlines.
+    pub fn outline_fill(self, index: usize) -> Color {
+        match self {
+            RunStyle::Series => self.color(index).with_alpha(OUTLINE_FILL_ALPHA),
+            RunStyle::Ghost => self.color(index).with_alpha(OUTLINE_FILL_ALPHA / 2),
+        }
+    }
+}
+
 /// A component curve in ink with the given dash.
 pub fn component(dash: Dash) -> LineStyle {
     LineStyle {

@@ -3,8 +3,7 @@
 //! stacked, with every run in its own colour.
 
 use crate::model::motion::ShipState;
-use crate::plot::color::Color;
-use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series};
+use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Series};
 use crate::simulation::history::Sample;
 use crate::units::{m_s_to_knots, rps_to_rpm};
 
@@ -133,10 +132,7 @@ pub fn figure(runs: &[LabelledRun]) -> Figure {
                             String::new()
                         },
                         points,
-                        style: LineStyle {
-                            width: style::RUN_WIDTH,
-                            ..LineStyle::solid(Color::series(i))
-                        },
+                        style: labelled.style.line(i),
                     }
                 })
                 .collect();
@@ -151,6 +147,9 @@ mod tests {
     use super::*;
     use crate::condition::Condition;
     use crate::maneuver::{Maneuver, RunSetup, simulate};
+    use crate::plot::color::Color;
+    use crate::plot::figure::Dash;
+    use crate::plot::figures::RunStyle;
     use crate::plot::figures::test_support::{run_of_states, tanker};
 
     #[test]
@@ -171,17 +170,18 @@ mod tests {
         };
         let other = run_of_states(&ship, &[ShipState::default(); 5]);
         let runs = [
-            LabelledRun {
-                label: "CPRM".to_string(),
-                run: &run,
-            },
-            LabelledRun {
-                label: "other".to_string(),
-                run: &other,
-            },
+            LabelledRun::new("CPRM".to_string(), &run),
+            LabelledRun::new("other".to_string(), &other),
         ];
         let figure = figure(&runs);
         assert_eq!(figure.columns, 1);
+        // The same runs with the second as a ghost: grey and dashed behind the first.
+        let ghosted = [runs[0].clone(), runs[1].clone().with_style(RunStyle::Ghost)];
+        for panel in &super::figure(&ghosted).panels {
+            assert_eq!(panel.series[0].style, RunStyle::Series.line(0));
+            assert_eq!(panel.series[1].style.color, style::GHOST);
+            assert_eq!(panel.series[1].style.dash, Dash::ShortDash);
+        }
         let labels: Vec<&str> = figure.panels.iter().map(|p| p.y.label.as_str()).collect();
         assert_eq!(
             labels,
@@ -204,6 +204,7 @@ mod tests {
             assert_eq!(panel.series[1].points.len(), 5);
             assert_eq!(panel.series[0].style.color, Color::series(0));
             assert_eq!(panel.series[1].style.color, Color::series(1));
+            assert_eq!(panel.series[1].style.dash, Dash::Solid);
             if row == 0 {
                 assert_eq!(panel.series[0].label, "CPRM");
                 assert_ne!(panel.legend, LegendPosition::None);
@@ -241,10 +242,7 @@ mod tests {
                 state(-1.0, 0.1),
             ],
         );
-        let runs = [LabelledRun {
-            label: String::new(),
-            run: &run,
-        }];
+        let runs = [LabelledRun::new(String::new(), &run)];
         let beta: Vec<f64> = figure(&runs).panels[4].series[0]
             .points
             .iter()

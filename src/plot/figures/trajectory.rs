@@ -9,10 +9,8 @@ use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series
 use crate::ship::Ship;
 use crate::simulation::history::{Component, History};
 
-use super::{LabelledRun, style};
+use super::LabelledRun;
 
-/// Opacity of the outlines' fill.
-const OUTLINE_FILL_ALPHA: u8 = 70;
 /// Outline spacings to choose from, in seconds; beyond the last, multiples of 1800 s.
 const NICE_INTERVALS_S: [f64; 22] = [
     1.0, 2.0, 3.0, 5.0, 10.0, 15.0, 20.0, 30.0, 45.0, 60.0, 90.0, 120.0, 180.0, 240.0, 300.0,
@@ -112,11 +110,12 @@ pub fn outline_times_s(history: &History, interval_s: Option<f64>) -> Vec<f64> {
     times
 }
 
-/// The outlines of one run in its colour.
+/// The outlines of one run, filled with `fill` and edged in `color`.
 fn run_outlines(
     history: &History,
     outline: &HullOutline,
     interval_s: Option<f64>,
+    fill: Color,
     color: Color,
 ) -> Vec<Shape> {
     outline_times_s(history, interval_s)
@@ -127,7 +126,7 @@ fn run_outlines(
             let psi = history.value_at(Component::Psi, t)?;
             Some(Shape {
                 points: outline.placed(x0, y0, psi),
-                fill: color.with_alpha(OUTLINE_FILL_ALPHA),
+                fill,
                 outline: Some(LineStyle {
                     width: 1.0,
                     ..LineStyle::solid(color)
@@ -149,7 +148,6 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
         .fold(0.0, f64::max);
     let interval = outline_interval_s(longest);
     for (i, labelled) in runs.iter().enumerate() {
-        let color = Color::series(i);
         let history = &labelled.run.history;
         panel.series.push(Series {
             label: labelled.label.clone(),
@@ -158,14 +156,12 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
                 .iter()
                 .map(|s| [s.state.y0_m, s.state.x0_m])
                 .collect(),
-            style: LineStyle {
-                width: style::RUN_WIDTH,
-                ..LineStyle::solid(color)
-            },
+            style: labelled.style.line(i),
         });
+        let (fill, color) = (labelled.style.outline_fill(i), labelled.style.color(i));
         panel
             .shapes
-            .extend(run_outlines(history, &outline, interval, color));
+            .extend(run_outlines(history, &outline, interval, fill, color));
     }
     let title = match interval {
         Some(s) => format!("Trajectories (ship outlines every {s} s and at the end)"),
@@ -178,6 +174,7 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
 mod tests {
     use super::*;
     use crate::model::motion::ShipState;
+    use crate::plot::figures::style;
     use crate::plot::figures::test_support::{run_of_states, tanker};
 
     const TANKER: HullOutline = HullOutline {
@@ -240,10 +237,7 @@ mod tests {
             })
             .collect();
         let run = run_of_states(&ship, &states);
-        let runs = [LabelledRun {
-            label: "run A".to_string(),
-            run: &run,
-        }];
+        let runs = [LabelledRun::new("run A".to_string(), &run)];
         let figure = figure(&runs, TANKER);
         let panel = &figure.panels[0];
         assert!(panel.equal_scale);
@@ -258,8 +252,26 @@ mod tests {
         let last = &panel.shapes[10];
         let [y_lo, y_hi] = extent(&last.points, 0);
         assert!((y_hi - 3145.0).abs() < 1e-6 && (y_lo - 2855.0).abs() < 1e-6);
-        assert_eq!(last.fill, Color::series(0).with_alpha(OUTLINE_FILL_ALPHA));
+        assert_eq!(
+            last.fill,
+            Color::series(0).with_alpha(style::OUTLINE_FILL_ALPHA)
+        );
         assert!(last.fill.a < 255);
+        // As a ghost: grey and dashed, its outlines fainter and edged in grey.
+        let ghost = [runs[0].clone().with_style(super::super::RunStyle::Ghost)];
+        let ghosted = super::figure(&ghost, TANKER);
+        let panel = &ghosted.panels[0];
+        assert_eq!(panel.series[0].style.color, style::GHOST);
+        assert_eq!(
+            panel.series[0].style.dash,
+            crate::plot::figure::Dash::ShortDash
+        );
+        let last = &panel.shapes[10];
+        assert_eq!(
+            last.fill,
+            style::GHOST.with_alpha(style::OUTLINE_FILL_ALPHA / 2)
+        );
+        assert_eq!(last.outline.as_ref().map(|o| o.color), Some(style::GHOST));
     }
 
     #[test]
@@ -282,14 +294,8 @@ mod tests {
         let single = run_of_states(&ship, &[ShipState::default()]);
         let none = run_of_states(&ship, &[]);
         let runs = [
-            LabelledRun {
-                label: "one sample".to_string(),
-                run: &single,
-            },
-            LabelledRun {
-                label: "no samples".to_string(),
-                run: &none,
-            },
+            LabelledRun::new("one sample".to_string(), &single),
+            LabelledRun::new("no samples".to_string(), &none),
         ];
         let f = figure(&runs, TANKER);
         assert_eq!(f.panels[0].series.len(), 2);
