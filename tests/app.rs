@@ -105,7 +105,8 @@ fn exports_write_valid_files() {
     let bad = dir.path().join("missing/dir/time.png");
     let message = app
         .export_view(&bad, (800, 600), ExportFormat::Png)
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
     assert!(message.contains("missing/dir"), "{message}");
 }
 
@@ -125,7 +126,7 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     harness.run_steps(2);
     harness.state_mut().wait_for_sweep();
     harness.run_steps(3);
-    let sweep = harness.state().sensitivity.sweep.clone().unwrap();
+    let sweep = harness.state().sensitivity().sweep.clone().unwrap();
     assert_eq!(sweep.characteristic, "tactical_diameter_m");
     let rank = |key: &str| sweep.rows.iter().position(|r| r.key == key).unwrap();
     assert!(
@@ -137,7 +138,7 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     assert_eq!(harness.state_mut().current_figures().len(), 1);
     // A click on the top bar selects its coefficient in the panel.
     let top = sweep.rows[0].key.clone();
-    let at = harness.state().sensitivity.bar_position(0).unwrap();
+    let at = harness.state().sensitivity().bar_position(0).unwrap();
     harness.hover_at(at);
     harness.run_steps(1);
     harness.drag_at(at);
@@ -149,8 +150,5 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
         modifiers: eframe::egui::Modifiers::NONE,
     });
     harness.run_steps(3);
-    assert_eq!(
-        harness.state().selected_coefficient.as_deref(),
-        Some(top.as_str())
-    );
+    assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }

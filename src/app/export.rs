@@ -1,8 +1,11 @@
 //! Exports from the app: the current view as PNG or SVG, the time history as CSV, the
 //! edited ship as TOML. All are written atomically; a failure leaves any existing file
-//! as it was and comes back as a message.
+//! as it was and comes back as an [`ExportError`].
 
-use std::path::Path;
+use std::io;
+use std::path::{Path, PathBuf};
+
+use thiserror::Error;
 
 use crate::atomic_write::write_atomically;
 use crate::history_csv;
@@ -10,25 +13,58 @@ use crate::maneuver::ManeuverRun;
 use crate::plot::export::write_figures;
 use crate::plot::figure::Figure;
 use crate::ship::file::ShipFile;
-use crate::ship::io::save_ship_file;
+use crate::ship::io::{ShipFileError, save_ship_file};
 
 /// PNG export resolutions offered in the app.
 pub const PNG_SIZES: [(u32, u32); 4] = [(1200, 800), (1920, 1080), (2400, 1600), (3000, 2000)];
 
-pub fn figures_png(figures: &[Figure], size: (u32, u32), path: &Path) -> Result<(), String> {
-    write_figures(figures, size, Some(path), None)
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExportFormat {
+    Png,
+    Svg,
 }
 
-pub fn figures_svg(figures: &[Figure], size: (u32, u32), path: &Path) -> Result<(), String> {
-    write_figures(figures, size, None, Some(path))
+#[derive(Debug, Error)]
+pub enum ExportError {
+    #[error("the {view} view has no plot to export")]
+    NoPlot { view: &'static str },
+    /// The plot engine's own message (it reports its errors as text for now).
+    #[error("{0}")]
+    Figures(String),
+    #[error("cannot format the CSV: {0}")]
+    Csv(#[from] csv::Error),
+    #[error("{}: cannot write: {source}", path.display())]
+    Write {
+        path: PathBuf,
+        #[source]
+        source: io::Error,
+    },
+    #[error(transparent)]
+    Ship(#[from] ShipFileError),
 }
 
-pub fn history_csv(run: &ManeuverRun, path: &Path) -> Result<(), String> {
-    let bytes =
-        history_csv::to_csv(&run.history).map_err(|e| format!("cannot format the CSV: {e}"))?;
-    write_atomically(path, &bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+/// Writes `figures` side by side as one image of `size` pixels.
+pub fn figures(
+    figures: &[Figure],
+    size: (u32, u32),
+    path: &Path,
+    format: ExportFormat,
+) -> Result<(), ExportError> {
+    let (png, svg) = match format {
+        ExportFormat::Png => (Some(path), None),
+        ExportFormat::Svg => (None, Some(path)),
+    };
+    write_figures(figures, size, png, svg).map_err(ExportError::Figures)
 }
 
-pub fn ship_toml(ship: &ShipFile, path: &Path) -> Result<(), String> {
-    save_ship_file(ship, path).map_err(|e| e.to_string())
+pub fn history_csv(run: &ManeuverRun, path: &Path) -> Result<(), ExportError> {
+    let bytes = history_csv::to_csv(&run.history)?;
+    write_atomically(path, &bytes).map_err(|source| ExportError::Write {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+pub fn ship_toml(ship: &ShipFile, path: &Path) -> Result<(), ExportError> {
+    Ok(save_ship_file(ship, path)?)
 }

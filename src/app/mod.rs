@@ -2,21 +2,41 @@
 //! live re-simulation against a ghost of the file's values, and exports through rfd.
 
 mod export;
+mod export_menu;
 mod paint_callbacks;
+mod panels;
 mod plot_texture;
 mod plot_view;
-pub mod sensitivity_view;
+pub mod run_identity;
+mod screenshot;
 pub mod session;
+mod status_bar;
 mod ui;
 pub mod views;
 mod worker;
 
 use std::path::PathBuf;
 
-pub use ui::{ExportFormat, QuadrantApp};
+use thiserror::Error;
+
+pub use export::{ExportError, ExportFormat};
+pub use screenshot::ScreenshotError;
+pub use session::SessionError;
+pub use ui::QuadrantApp;
 
 use crate::maneuver::Maneuver;
 use views::View;
+
+/// Why the app could not run, or could not save its screenshot.
+#[derive(Debug, Error)]
+pub enum GuiError {
+    #[error(transparent)]
+    Session(#[from] SessionError),
+    #[error("cannot open the window: {0}")]
+    Window(#[from] eframe::Error),
+    #[error(transparent)]
+    Screenshot(#[from] ScreenshotError),
+}
 
 /// How the app starts (`quadrant gui`).
 #[derive(Debug, Clone, Default)]
@@ -60,7 +80,7 @@ pub fn renderer_options() -> eframe::egui_wgpu::RendererOptions {
 }
 
 /// Opens the window and runs until it closes.
-pub fn run(options: GuiOptions) -> Result<(), String> {
+pub fn run(options: GuiOptions) -> Result<(), GuiError> {
     let native = native_options();
     let app = QuadrantApp::from_options(&options)?;
     let screenshot_error = app.screenshot_error();
@@ -68,10 +88,14 @@ pub fn run(options: GuiOptions) -> Result<(), String> {
         "Quadrant",
         native,
         Box::new(move |cc| Ok(Box::new(app.attach(cc)))),
-    )
-    .map_err(|e| format!("cannot open the window: {e}"))?;
-    match screenshot_error.lock().map(|e| e.clone()) {
-        Ok(Some(message)) => Err(message),
-        _ => Ok(()),
+    )?;
+    // A poisoned slot means the screenshot's callback panicked: egui reports that.
+    let failed = screenshot_error
+        .lock()
+        .ok()
+        .and_then(|mut slot| slot.take());
+    match failed {
+        Some(e) => Err(e.into()),
+        None => Ok(()),
     }
 }

@@ -6,6 +6,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Duration;
 
+use thiserror::Error;
+
 use crate::coefficients::{Coefficient, catalogue};
 use crate::condition::Condition;
 use crate::maneuver::crashback::Crashback;
@@ -14,11 +16,28 @@ use crate::maneuver::zigzag::Zigzag;
 use crate::maneuver::{Maneuver, ManeuverRun, OrderSchedule, RunSetup};
 use crate::ship::Ship;
 use crate::ship::file::ShipFile;
-use crate::ship::io::load_ship_file;
+use crate::ship::io::{ShipFileError, load_ship_file};
 use crate::ship::validate::validate;
 use crate::units::knots_to_m_s;
 
-use super::worker::{RunRole, Worker};
+use super::run_identity::RunIdentity;
+use super::worker::{RunResult, Worker};
+
+/// Why a ship could not be loaded.
+#[derive(Debug, Error)]
+pub enum SessionError {
+    #[error(transparent)]
+    ShipFile(#[from] ShipFileError),
+    #[error("no bundled ship is called `{0}`")]
+    UnknownBundledShip(String),
+}
+
+/// Why the maneuver editor's state is not a maneuver yet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+pub enum EditorError {
+    #[error("open an orders file (TOML with [[order]] entries) first")]
+    NoOrders,
+}
 
 /// The maneuver editor's state; angles in degrees as the user types them.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,7 +114,7 @@ impl ManeuverEditor {
         editor
     }
 
-    pub fn maneuver(&self) -> Result<Maneuver, String> {
+    pub fn maneuver(&self) -> Result<Maneuver, EditorError> {
         Ok(match self.kind {
             ManeuverKind::Zigzag => Maneuver::Zigzag(Zigzag {
                 rudder_angle_rad: self.zigzag_rudder_deg.to_radians(),
@@ -107,11 +126,9 @@ impl ManeuverEditor {
             ManeuverKind::Crashback => Maneuver::Crashback(Crashback {
                 rudder_angle_rad: self.crashback_rudder_deg.to_radians(),
             }),
-            ManeuverKind::Orders => Maneuver::Orders(
-                self.orders
-                    .clone()
-                    .ok_or("open an orders file (TOML with [[order]] entries) first")?,
-            ),
+            ManeuverKind::Orders => {
+                Maneuver::Orders(self.orders.clone().ok_or(EditorError::NoOrders)?)
+            }
         })
     }
 
@@ -184,21 +201,21 @@ impl Session {
     }
 
     /// The bundled tanker.
-    pub fn bundled_tanker() -> Result<ShipFile, String> {
-        crate::ship::io::bundled_tanker().map_err(|e| e.to_string())
+    pub fn bundled_tanker() -> Result<ShipFile, SessionError> {
+        Ok(crate::ship::io::bundled_tanker()?)
     }
 
     /// The bundled ship of that name (one of [`BUNDLED_SHIPS`]).
-    pub fn bundled_ship(name: &str) -> Result<ShipFile, String> {
+    pub fn bundled_ship(name: &str) -> Result<ShipFile, SessionError> {
         match crate::ship::io::bundled_ship(name) {
-            Some(file) => file.map_err(|e| e.to_string()),
-            None => Err(format!("no bundled ship is called `{name}`")),
+            Some(file) => Ok(file?),
+            None => Err(SessionError::UnknownBundledShip(name.to_owned())),
         }
     }
 
     /// Loads another ship file; the runs restart from it.
-    pub fn open_ship(&mut self, path: &Path) -> Result<(), String> {
-        let file = load_ship_file(path).map_err(|e| e.to_string())?;
+    pub fn open_ship(&mut self, path: &Path) -> Result<(), SessionError> {
+        let file = load_ship_file(path)?;
         self.replace_ship(file, path.display().to_string());
         Ok(())
     }
@@ -212,7 +229,7 @@ impl Session {
         self.resimulate_all();
     }
 
-    fn setup(&self, ship: &Ship) -> Result<RunSetup, String> {
+    fn setup(&self, ship: &Ship) -> Result<RunSetup, EditorError> {
         let mut setup = RunSetup::new(ship, self.condition, self.editor.maneuver()?);
         setup.approach_speed_m_s = knots_to_m_s(self.speed_kn);
         Ok(setup)
@@ -223,8 +240,10 @@ impl Session {
     pub fn resimulate_all(&mut self) {
         let ghost_ship = Ship::from_file(&self.file);
         match self.setup(&ghost_ship) {
-            Ok(setup) => self.worker.request(RunRole::Ghost, ghost_ship, setup),
-            Err(e) => self.problem = Some(e),
+            Ok(setup) => self
+                .worker
+                .request(RunIdentity::FileValues, ghost_ship, setup),
+            Err(e) => self.problem = Some(e.to_string()),
         }
         self.resimulate_edited();
     }
@@ -240,9 +259,9 @@ impl Session {
         match self.setup(&ship) {
             Ok(setup) => {
                 self.problem = None;
-                self.worker.request(RunRole::Current, ship, setup);
+                self.worker.request(RunIdentity::Edited, ship, setup);
             }
-            Err(e) => self.problem = Some(e),
+            Err(e) => self.problem = Some(e.to_string()),
         }
     }
 
@@ -287,19 +306,33 @@ impl Session {
         self.absorb(results)
     }
 
-    fn absorb(&mut self, results: Vec<(RunRole, super::worker::RunResult)>) -> bool {
+    /// The run of that identity, once it has finished.
+    pub fn run(&self, identity: RunIdentity) -> Option<&Arc<ManeuverRun>> {
+        match identity {
+            RunIdentity::Edited => self.current.as_ref(),
+            RunIdentity::FileValues => self.ghost.as_ref(),
+        }
+    }
+
+    /// The finished runs with their identities, in drawing order.
+    pub fn runs(&self) -> impl Iterator<Item = (RunIdentity, &ManeuverRun)> {
+        RunIdentity::ALL
+            .into_iter()
+            .filter_map(|identity| self.run(identity).map(|run| (identity, run.as_ref())))
+    }
+
+    fn absorb(&mut self, results: Vec<(RunIdentity, RunResult)>) -> bool {
         let changed = !results.is_empty();
-        for (role, result) in results {
-            match (role, result) {
-                (RunRole::Current, Ok(run)) => self.current = Some(run),
-                (RunRole::Ghost, Ok(run)) => self.ghost = Some(run),
-                (RunRole::Current, Err(e)) => {
-                    self.current = None;
-                    self.problem = Some(e);
-                }
-                (RunRole::Ghost, Err(e)) => {
-                    self.ghost = None;
-                    self.problem = Some(e);
+        for (identity, result) in results {
+            let slot = match identity {
+                RunIdentity::Edited => &mut self.current,
+                RunIdentity::FileValues => &mut self.ghost,
+            };
+            match result {
+                Ok(run) => *slot = Some(run),
+                Err(e) => {
+                    *slot = None;
+                    self.problem = Some(e.to_string());
                 }
             }
         }

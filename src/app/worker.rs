@@ -2,45 +2,37 @@
 //! over a channel; a newer request makes older results stale, so dragging a slider
 //! never queues up work the user has already moved past.
 
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::thread;
 use std::time::Duration;
 
-use crate::maneuver::{ManeuverRun, RunSetup, simulate};
+use super::run_identity::RunIdentity;
+use crate::maneuver::{ManeuverError, ManeuverRun, RunSetup, simulate};
 use crate::ship::Ship;
 
-/// Which of the two runs a result belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RunRole {
-    /// The edited coefficients.
-    Current,
-    /// The ship file's unmodified values, drawn as a ghost.
-    Ghost,
-}
-
-pub type RunResult = Result<Arc<ManeuverRun>, String>;
+pub type RunResult = Result<Arc<ManeuverRun>, ManeuverError>;
 
 struct Finished {
-    role: RunRole,
+    identity: RunIdentity,
     generation: u64,
     result: RunResult,
+}
+
+/// The newest request of one identity and whether it is still running.
+#[derive(Default, Clone, Copy)]
+struct Slot {
+    latest: u64,
+    pending: bool,
 }
 
 pub struct Worker {
     sender: Sender<Finished>,
     receiver: Receiver<Finished>,
-    latest: [u64; 2],
-    pending: [bool; 2],
+    slots: HashMap<RunIdentity, Slot>,
     /// Called when a result arrives (the app asks egui for a repaint).
     wake: Arc<dyn Fn() + Send + Sync>,
-}
-
-fn index(role: RunRole) -> usize {
-    match role {
-        RunRole::Current => 0,
-        RunRole::Ghost => 1,
-    }
 }
 
 impl Worker {
@@ -49,40 +41,39 @@ impl Worker {
         Self {
             sender,
             receiver,
-            latest: [0; 2],
-            pending: [false; 2],
+            slots: HashMap::new(),
             wake,
         }
     }
 
-    /// Starts a run; any earlier run of the same role becomes stale.
-    pub fn request(&mut self, role: RunRole, ship: Ship, setup: RunSetup) {
-        let i = index(role);
-        self.latest[i] += 1;
-        self.pending[i] = true;
-        let generation = self.latest[i];
+    /// Starts a run; any earlier run of the same identity becomes stale.
+    pub fn request(&mut self, identity: RunIdentity, ship: Ship, setup: RunSetup) {
+        let slot = self.slots.entry(identity).or_default();
+        slot.latest += 1;
+        slot.pending = true;
+        let generation = slot.latest;
         let sender = self.sender.clone();
         let wake = Arc::clone(&self.wake);
         thread::spawn(move || {
-            let result = simulate(&ship, &setup)
-                .map(Arc::new)
-                .map_err(|e| e.to_string());
-            // The app may have closed; then nobody needs the result.
-            let _ = sender.send(Finished {
-                role,
+            let result = simulate(&ship, &setup).map(Arc::new);
+            let finished = Finished {
+                identity,
                 generation,
                 result,
-            });
-            wake();
+            };
+            // A failed send means the app has closed: nobody is left to wake.
+            if sender.send(finished).is_ok() {
+                wake();
+            }
         });
     }
 
     pub fn is_busy(&self) -> bool {
-        self.pending.iter().any(|p| *p)
+        self.slots.values().any(|s| s.pending)
     }
 
     /// The newest finished results, without blocking.
-    pub fn poll(&mut self) -> Vec<(RunRole, RunResult)> {
+    pub fn poll(&mut self) -> Vec<(RunIdentity, RunResult)> {
         let mut out = Vec::new();
         while let Ok(finished) = self.receiver.try_recv() {
             self.accept(finished, &mut out);
@@ -91,7 +82,7 @@ impl Worker {
     }
 
     /// Waits until no run is pending (for tests and the screenshot mode).
-    pub fn wait(&mut self, timeout: Duration) -> Vec<(RunRole, RunResult)> {
+    pub fn wait(&mut self, timeout: Duration) -> Vec<(RunIdentity, RunResult)> {
         let mut out = Vec::new();
         let deadline = std::time::Instant::now() + timeout;
         while self.is_busy() {
@@ -104,11 +95,12 @@ impl Worker {
         out
     }
 
-    fn accept(&mut self, finished: Finished, out: &mut Vec<(RunRole, RunResult)>) {
-        let i = index(finished.role);
-        if finished.generation == self.latest[i] {
-            self.pending[i] = false;
-            out.push((finished.role, finished.result));
+    fn accept(&mut self, finished: Finished, out: &mut Vec<(RunIdentity, RunResult)>) {
+        if let Some(slot) = self.slots.get_mut(&finished.identity)
+            && finished.generation == slot.latest
+        {
+            slot.pending = false;
+            out.push((finished.identity, finished.result));
         }
     }
 }

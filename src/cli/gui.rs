@@ -28,6 +28,7 @@ pub fn run(args: GuiArgs) -> Result<String, String> {
         maneuver: args.maneuver.map(|m| m.maneuver),
         view: args.view,
         screenshot: args.screenshot,
-    })?;
+    })
+    .map_err(|e| e.to_string())?;
     Ok(String::new())
 }

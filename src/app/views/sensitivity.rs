@@ -9,23 +9,24 @@ use std::thread;
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
-use super::plot_view::PlotView;
-use super::session::Session;
+use super::{AppView, ViewContext};
+use crate::app::plot_view::PlotView;
+use crate::app::session::Session;
 use crate::characteristics::{column_names, column_title};
 use crate::maneuver::Maneuver;
 use crate::plot::figure::Figure;
 use crate::plot::figures::tornado::{self, DEFAULT_BARS};
-use crate::sensitivity::{DEFAULT_PERCENT, Sweep, SweepSpec, sweep};
+use crate::sensitivity::{DEFAULT_PERCENT, SensitivityError, Sweep, SweepSpec, sweep};
 
 /// What a sweep reports while it runs, shared with its worker thread.
 #[derive(Default)]
 struct Progress {
     done: AtomicUsize,
     total: AtomicUsize,
-    outcome: Mutex<Option<Result<Sweep, String>>>,
+    outcome: Mutex<Option<Result<Sweep, SensitivityError>>>,
 }
 
-pub struct SensitivityExplorer {
+pub struct SensitivityView {
     /// The characteristic's column name (`tactical_diameter_m`, ...).
     pub characteristic: Option<&'static str>,
     pub percent: f64,
@@ -38,7 +39,7 @@ pub struct SensitivityExplorer {
     plot: PlotView,
 }
 
-impl Default for SensitivityExplorer {
+impl Default for SensitivityView {
     fn default() -> Self {
         Self {
             characteristic: None,
@@ -70,17 +71,7 @@ fn default_characteristic(maneuver: &Maneuver) -> Option<&'static str> {
         .or_else(|| names.first().copied())
 }
 
-impl SensitivityExplorer {
-    /// The tornado chart of the last sweep (none before the first).
-    pub fn figures(&self) -> Arc<Vec<Figure>> {
-        Arc::clone(&self.figures)
-    }
-
-    /// Back to the whole chart after panning or zooming it.
-    pub fn fit(&mut self) {
-        self.plot.fit();
-    }
-
+impl SensitivityView {
     /// Where on screen the bar of the row ranked `rank` (0 the largest effect) was
     /// drawn: the middle of its -p % bar, or of its +p % bar where that one is missing.
     pub fn bar_position(&self, rank: usize) -> Option<egui::Pos2> {
@@ -98,7 +89,7 @@ impl SensitivityExplorer {
         let maneuver = match session.editor.maneuver() {
             Ok(maneuver) => maneuver,
             Err(e) => {
-                self.problem = Some(e);
+                self.problem = Some(e.to_string());
                 return;
             }
         };
@@ -130,7 +121,7 @@ impl SensitivityExplorer {
                     ctx.request_repaint();
                 }
             };
-            let outcome = sweep(&file, &spec, &report).map_err(|e| e.to_string());
+            let outcome = sweep(&file, &spec, &report);
             if let Ok(mut slot) = shared.outcome.lock() {
                 *slot = Some(outcome);
             }
@@ -142,40 +133,42 @@ impl SensitivityExplorer {
         self.running = Some(progress);
     }
 
-    /// Takes a finished sweep's result; true when one arrived.
-    pub fn poll(&mut self, context: &str) -> bool {
+    /// Takes a finished sweep's result; true when one arrived. The chart's title names
+    /// the session's ship, condition and maneuver.
+    pub fn poll(&mut self, session: &Session) -> bool {
         let Some(progress) = &self.running else {
             return false;
         };
-        let outcome = match progress.outcome.lock() {
-            Ok(mut slot) => slot.take(),
-            Err(_) => Some(Err("the sweep's worker failed".to_owned())),
-        };
-        let Some(outcome) = outcome else {
-            return false;
+        // A poisoned slot means the sweep's thread panicked.
+        let outcome = match progress.outcome.lock().ok().map(|mut slot| slot.take()) {
+            Some(Some(outcome)) => Some(outcome),
+            Some(None) => return false,
+            None => None,
         };
         self.running = None;
         match outcome {
-            Ok(sweep) => {
-                self.figures = Arc::new(vec![tornado::figure(&sweep, context, DEFAULT_BARS)]);
+            None => self.problem = Some("the sweep's worker failed".to_owned()),
+            Some(Err(e)) => self.problem = Some(e.to_string()),
+            Some(Ok(sweep)) => {
+                let context = sweep_context(session);
+                self.figures = Arc::new(vec![tornado::figure(&sweep, &context, DEFAULT_BARS)]);
                 self.sweep = Some(Arc::new(sweep));
                 self.revision += 1;
             }
-            Err(e) => self.problem = Some(e),
         }
         true
     }
 
     /// Blocks until a running sweep has finished (for tests and screenshots).
-    pub fn wait(&mut self, context: &str) {
-        while self.running.is_some() && !self.poll(context) {
+    pub fn wait(&mut self, session: &Session) {
+        while self.running.is_some() && !self.poll(session) {
             thread::sleep(std::time::Duration::from_millis(5));
         }
     }
 
     /// The controls, the progress and the chart. Returns the key of the coefficient
     /// whose bar was clicked.
-    pub fn show(
+    fn show(
         &mut self,
         ui: &mut egui::Ui,
         session: &Session,
@@ -243,5 +236,35 @@ impl SensitivityExplorer {
         clicked
             .and_then(|point| tornado::row_at(&sweep, DEFAULT_BARS, point))
             .map(|row| row.key.clone())
+    }
+}
+
+/// Names the ship, condition and maneuver of a sweep, for its chart's title.
+fn sweep_context(session: &Session) -> String {
+    format!(
+        "{}, {}, {}",
+        session.file.name,
+        session.condition.name(),
+        session.editor.label()
+    )
+}
+
+impl AppView for SensitivityView {
+    fn title(&self) -> &'static str {
+        "Sensitivity"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        if let Some(key) = self.show(ui, ctx.session, ctx.render_state) {
+            ctx.select_coefficient = Some(key);
+        }
+    }
+
+    fn figures(&mut self, _session: &Session) -> Arc<Vec<Figure>> {
+        Arc::clone(&self.figures)
+    }
+
+    fn fit(&mut self) {
+        self.plot.fit();
     }
 }

@@ -1,0 +1,100 @@
+//! The Export menu: the current view as PNG (at a chosen size) or SVG, the time history
+//! as CSV and the edited ship as TOML, each through a save dialog.
+
+use std::path::{Path, PathBuf};
+
+use eframe::egui;
+
+use super::export::{self, ExportError, ExportFormat, PNG_SIZES};
+use super::session::Session;
+use super::views::AppView;
+
+pub struct ExportMenu {
+    png_size: (u32, u32),
+}
+
+impl Default for ExportMenu {
+    fn default() -> Self {
+        Self {
+            png_size: PNG_SIZES[0],
+        }
+    }
+}
+
+/// Writes the figures `view` shows (what the menu does after its dialog).
+pub fn export_view(
+    view: &mut dyn AppView,
+    session: &Session,
+    path: &Path,
+    size: (u32, u32),
+    format: ExportFormat,
+) -> Result<(), ExportError> {
+    let figures = view.figures(session);
+    if figures.is_empty() {
+        return Err(ExportError::NoPlot { view: view.title() });
+    }
+    export::figures(&figures, size, path, format)
+}
+
+fn save_dialog(what: &str, extension: &str, stem: &str) -> Option<PathBuf> {
+    rfd::FileDialog::new()
+        .add_filter(what, &[extension])
+        .set_file_name(format!("{stem}.{extension}"))
+        .save_file()
+}
+
+/// The message an export leaves in the status bar.
+fn report(result: Result<(), ExportError>, path: &Path) -> String {
+    match result {
+        Ok(()) => format!("wrote {}", path.display()),
+        Err(e) => format!("export failed: {e}"),
+    }
+}
+
+impl ExportMenu {
+    /// The menu's entries for `view` (named `stem` in file names); returns the outcome
+    /// of an export.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        view: &mut dyn AppView,
+        stem: &str,
+        session: &Session,
+    ) -> Option<String> {
+        egui::ComboBox::from_label("PNG size")
+            .selected_text(format!("{}x{}", self.png_size.0, self.png_size.1))
+            .show_ui(ui, |ui| {
+                for size in PNG_SIZES {
+                    ui.selectable_value(&mut self.png_size, size, format!("{}x{}", size.0, size.1));
+                }
+            });
+        let mut message = None;
+        let has_plot = view.has_plot();
+        for (format, text, what, extension) in [
+            (ExportFormat::Png, "View as PNG…", "PNG image", "png"),
+            (ExportFormat::Svg, "View as SVG…", "SVG image", "svg"),
+        ] {
+            if ui.add_enabled(has_plot, egui::Button::new(text)).clicked()
+                && let Some(path) = save_dialog(what, extension, stem)
+            {
+                let result = export_view(view, session, &path, self.png_size, format);
+                message = Some(report(result, &path));
+            }
+        }
+        let run = session.current.clone();
+        if ui
+            .add_enabled(run.is_some(), egui::Button::new("Time history as CSV…"))
+            .clicked()
+            && let Some(run) = run
+            && let Some(path) = save_dialog("CSV", "csv", "history")
+        {
+            message = Some(report(export::history_csv(&run, &path), &path));
+        }
+        if ui.button("Edited ship as TOML…").clicked()
+            && let Some(path) = save_dialog("Ship file", "toml", "ship")
+        {
+            message = Some(report(export::ship_toml(&session.edited, &path), &path));
+        }
+        message
+    }
+}

@@ -1,0 +1,189 @@
+//! The app's views, one struct and file each (as egui's demo app arranges its demos):
+//! the plots of runs and of the ship's forces, the characteristics table and the
+//! sensitivity explorer. Each implements [`AppView`]; [`Views`] holds one of each.
+
+mod characteristics;
+mod cross_flow;
+mod figures;
+mod forces;
+mod propulsion;
+pub mod sensitivity;
+mod time;
+mod trajectory;
+
+use std::sync::Arc;
+
+use eframe::egui;
+use eframe::egui_wgpu::RenderState;
+use thiserror::Error;
+
+use super::session::Session;
+use crate::plot::figure::Figure;
+pub use characteristics::CharacteristicsView;
+pub use cross_flow::CrossFlowView;
+pub use forces::{ForcesView, HullFigure};
+pub use propulsion::PropulsionView;
+pub use sensitivity::SensitivityView;
+pub use time::TimeView;
+pub use trajectory::TrajectoryView;
+
+/// Which view is shown (the tabs, and `quadrant gui --view`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum View {
+    Trajectory,
+    Time,
+    Forces,
+    CrossFlow,
+    Propulsion,
+    Characteristics,
+    Sensitivity,
+}
+
+impl View {
+    pub const ALL: [View; 7] = [
+        View::Trajectory,
+        View::Time,
+        View::Forces,
+        View::CrossFlow,
+        View::Propulsion,
+        View::Characteristics,
+        View::Sensitivity,
+    ];
+
+    /// The name the command line uses (`--view`).
+    pub fn name(self) -> &'static str {
+        match self {
+            View::Trajectory => "trajectory",
+            View::Time => "time",
+            View::Forces => "forces",
+            View::CrossFlow => "crossflow",
+            View::Propulsion => "propulsion",
+            View::Characteristics => "characteristics",
+            View::Sensitivity => "sensitivity",
+        }
+    }
+}
+
+/// A view name the command line does not know.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error(
+    "unknown view `{0}`; valid: trajectory, time, forces, crossflow, propulsion, characteristics, sensitivity"
+)]
+pub struct UnknownView(pub String);
+
+impl std::str::FromStr for View {
+    type Err = UnknownView;
+    fn from_str(text: &str) -> Result<Self, UnknownView> {
+        View::ALL
+            .into_iter()
+            .find(|v| v.name().eq_ignore_ascii_case(text.trim()))
+            .ok_or_else(|| UnknownView(text.to_owned()))
+    }
+}
+
+/// What a view draws from, and what it asks of the rest of the window.
+pub struct ViewContext<'a> {
+    pub session: &'a Session,
+    /// The window's wgpu device, once attached (the plots draw on it).
+    pub render_state: Option<&'a RenderState>,
+    /// Set by a view to show this coefficient in the panel (a tornado bar clicked).
+    pub select_coefficient: Option<String>,
+}
+
+/// One view of the central panel.
+pub trait AppView {
+    /// The tab's text.
+    fn title(&self) -> &'static str;
+
+    /// Draws the view in all the space `ui` has.
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>);
+
+    /// The view's own controls in the tab bar (the hull-forces view's figure switch).
+    fn toolbar(&mut self, _ui: &mut egui::Ui) {}
+
+    /// Whether the view draws a plot (which "Fit" and the image exports act on).
+    fn has_plot(&self) -> bool {
+        true
+    }
+
+    /// The figures the view shows, as exported; none for a view without a plot.
+    fn figures(&mut self, _session: &Session) -> Arc<Vec<Figure>> {
+        Arc::new(Vec::new())
+    }
+
+    /// Back to the data's own ranges after panning or zooming.
+    fn fit(&mut self) {}
+}
+
+/// One of each view.
+#[derive(Default)]
+pub struct Views {
+    pub trajectory: TrajectoryView,
+    pub time: TimeView,
+    pub forces: ForcesView,
+    pub cross_flow: CrossFlowView,
+    pub propulsion: PropulsionView,
+    pub characteristics: CharacteristicsView,
+    pub sensitivity: SensitivityView,
+}
+
+impl Views {
+    pub fn get(&self, view: View) -> &dyn AppView {
+        match view {
+            View::Trajectory => &self.trajectory,
+            View::Time => &self.time,
+            View::Forces => &self.forces,
+            View::CrossFlow => &self.cross_flow,
+            View::Propulsion => &self.propulsion,
+            View::Characteristics => &self.characteristics,
+            View::Sensitivity => &self.sensitivity,
+        }
+    }
+
+    pub fn get_mut(&mut self, view: View) -> &mut dyn AppView {
+        match view {
+            View::Trajectory => &mut self.trajectory,
+            View::Time => &mut self.time,
+            View::Forces => &mut self.forces,
+            View::CrossFlow => &mut self.cross_flow,
+            View::Propulsion => &mut self.propulsion,
+            View::Characteristics => &mut self.characteristics,
+            View::Sensitivity => &mut self.sensitivity,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn view_names_round_trip_and_unknown_ones_list_the_valid() {
+        for view in View::ALL {
+            assert_eq!(view.name().parse::<View>(), Ok(view));
+        }
+        let err = "tables".parse::<View>().unwrap_err().to_string();
+        for view in View::ALL {
+            assert!(err.contains(view.name()), "{err}");
+        }
+    }
+
+    #[test]
+    fn every_view_has_its_own_title() {
+        let views = Views::default();
+        let titles: Vec<_> = View::ALL.iter().map(|v| views.get(*v).title()).collect();
+        assert_eq!(
+            titles,
+            [
+                "Trajectory",
+                "Time histories",
+                "Hull forces",
+                "Cross flow",
+                "Propeller and rudder",
+                "Characteristics",
+                "Sensitivity"
+            ]
+        );
+        assert!(!views.get(View::Characteristics).has_plot());
+    }
+}

@@ -1,0 +1,38 @@
+//! The time-history view: rudder, heading, yaw rate, speed, drift and shaft rate of
+//! the edited run against time, the file's values as a ghost behind it.
+
+use std::sync::Arc;
+
+use eframe::egui;
+
+use super::figures::{CachedPlot, runs_figure};
+use super::{AppView, ViewContext};
+use crate::app::session::Session;
+use crate::plot::figure::Figure;
+use crate::plot::figures::FigureName;
+
+#[derive(Default)]
+pub struct TimeView {
+    plot: CachedPlot,
+}
+
+impl AppView for TimeView {
+    fn title(&self) -> &'static str {
+        "Time histories"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        let figures = self.figures(ctx.session);
+        self.plot.show(ui, ctx, &figures);
+    }
+
+    fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
+        self.plot.figures(session, || {
+            vec![runs_figure(FigureName::Timeseries, session)]
+        })
+    }
+
+    fn fit(&mut self) {
+        self.plot.fit();
+    }
+}

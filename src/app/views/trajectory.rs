@@ -1,0 +1,38 @@
+//! The trajectory view: the edited run's track with the hull's outlines, the file's
+//! values as a ghost behind it.
+
+use std::sync::Arc;
+
+use eframe::egui;
+
+use super::figures::{CachedPlot, runs_figure};
+use super::{AppView, ViewContext};
+use crate::app::session::Session;
+use crate::plot::figure::Figure;
+use crate::plot::figures::FigureName;
+
+#[derive(Default)]
+pub struct TrajectoryView {
+    plot: CachedPlot,
+}
+
+impl AppView for TrajectoryView {
+    fn title(&self) -> &'static str {
+        "Trajectory"
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+        let figures = self.figures(ctx.session);
+        self.plot.show(ui, ctx, &figures);
+    }
+
+    fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
+        self.plot.figures(session, || {
+            vec![runs_figure(FigureName::Trajectory, session)]
+        })
+    }
+
+    fn fit(&mut self) {
+        self.plot.fit();
+    }
+}
