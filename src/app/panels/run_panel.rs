@@ -28,7 +28,7 @@ impl RunPanel {
         let mut message = None;
         egui::Grid::new("run").num_columns(2).show(ui, |ui| {
             let condition_label = ui.label("Condition");
-            let _ = egui::ComboBox::from_id_salt("condition")
+            egui::ComboBox::from_id_salt("condition")
                 .selected_text(session.condition.name())
                 .show_ui(ui, |ui| {
                     for c in Condition::ALL {
@@ -59,7 +59,7 @@ impl RunPanel {
 /// The maneuver's kind and its settings, as rows of the grid.
 fn maneuver_rows(ui: &mut egui::Ui, editor: &mut ManeuverEditor) -> Option<String> {
     let maneuver_label = ui.label("Maneuver");
-    let _ = egui::ComboBox::from_id_salt("maneuver")
+    egui::ComboBox::from_id_salt("maneuver")
         .selected_text(editor.kind.title())
         .show_ui(ui, |ui| {
             for kind in ManeuverKind::ALL {

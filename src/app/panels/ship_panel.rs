@@ -23,7 +23,7 @@ impl ShipPanel {
         let mut message = None;
         let label = ui.strong("Ship");
         let mut chosen = None;
-        let _ = egui::ComboBox::from_id_salt("ship")
+        egui::ComboBox::from_id_salt("ship")
             .width(230.0)
             .selected_text(session.edited.name.clone())
             .show_ui(ui, |ui| {
