@@ -138,7 +138,9 @@ impl Window {
             renderer.render(&mut pass, &primitives, &screen);
         }
         queue.submit(user.into_iter().chain(once(encoder.finish())));
-        let _ = device.poll(wgpu::PollType::wait_indefinitely());
+        if let Err(e) = device.poll(wgpu::PollType::wait_indefinitely()) {
+            panic!("the frame did not finish: {e}");
+        }
     }
 }
 

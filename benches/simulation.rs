@@ -8,8 +8,8 @@ use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, RunSetup, simulate};
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceInputs, evaluate};
-use quadrant::ship::io::parse_ship_file;
 use quadrant::model::ship::{Scale, Ship};
+use quadrant::ship::io::parse_ship_file;
 use quadrant::validate::{ReferenceTables, validate};
 
 fn tanker() -> Ship {

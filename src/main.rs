@@ -15,6 +15,7 @@ fn main() -> ExitCode {
 /// the rule of one line per error. wgpu orders the adapters itself, so the layer is not
 /// needed; a user's own setting wins.
 #[cfg(feature = "plot")]
+#[allow(unsafe_code, reason = "set_var before any other thread exists")]
 fn quiet_mesa_device_select() {
     if std::env::var_os("NODEVICE_SELECT").is_none() {
         // SAFETY: called first thing in main, before any other thread exists, so no

@@ -8,8 +8,8 @@ use thiserror::Error;
 use crate::condition::Condition;
 use crate::model::Velocity;
 use crate::model::forces::{self, ForceInputs};
-use crate::roots::find_root;
 use crate::model::ship::Ship;
+use crate::roots::find_root;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SelfPropulsionPoint {

@@ -149,7 +149,10 @@ pub fn resolve_characteristic(
         return Err(SensitivityError::NoCharacteristics);
     }
     let wanted = name.trim();
-    if let Some(exact) = offered.iter().find(|c| c.key().eq_ignore_ascii_case(wanted)) {
+    if let Some(exact) = offered
+        .iter()
+        .find(|c| c.key().eq_ignore_ascii_case(wanted))
+    {
         return Ok(*exact);
     }
     let words = wanted.to_lowercase().replace(['_', '-'], " ");
@@ -429,7 +432,9 @@ mod tests {
         let never = |_: usize, _: usize| panic!("no progress expected");
         assert_eq!(
             sweep(&tanker(), &spec, &never).map(|_| ()),
-            Err(SensitivityError::BaseNotReached(Characteristic::TacticalDiameter))
+            Err(SensitivityError::BaseNotReached(
+                Characteristic::TacticalDiameter
+            ))
         );
         let mut invalid = tanker();
         invalid.rudder.k_LR = -1.0;

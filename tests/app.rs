@@ -2,6 +2,12 @@
 //! re-simulation against the ghost, reset, export, and a snapshot of the main window.
 //! `UPDATE_SNAPSHOTS=1 cargo test --test app` re-blesses the window's golden image.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;

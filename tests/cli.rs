@@ -1,5 +1,11 @@
 //! The command line: outputs in the documented form, every error one line and non-zero.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 use assert_cmd::Command;
 use predicates::prelude::*;
 

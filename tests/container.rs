@@ -1,6 +1,12 @@
 //! The container carrier (ships/container.toml, estimated coefficients) behaves as the
 //! paper reports in Sect. 3.3, measured against the tanker at its own conditions.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::{assert_close, tanker};
@@ -15,10 +21,10 @@ use quadrant::maneuver::zigzag::Zigzag;
 use quadrant::maneuver::{Maneuver, ManeuverRun, RunSetup, simulate};
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceInputs, evaluate};
+use quadrant::model::ship::{Scale, Ship};
 use quadrant::self_propulsion::self_propulsion_point;
 use quadrant::ship::file::ShipFile;
 use quadrant::ship::io::{BUNDLED_CONTAINER, BUNDLED_SHIPS, bundled_ship, load_ship_file};
-use quadrant::model::ship::{Scale, Ship};
 use quadrant::simulation::history::Component;
 use quadrant::units::{knots_to_m_s, rps_to_rpm};
 

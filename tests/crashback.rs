@@ -1,5 +1,11 @@
 //! The tanker's crashbacks show the three features of Sect. 3.2.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::tanker;

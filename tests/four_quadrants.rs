@@ -1,6 +1,12 @@
 //! The model in all four quadrants: finite forces for every finite state, and the
 //! port-starboard symmetry of a hull without propeller side force.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use proptest::prelude::*;

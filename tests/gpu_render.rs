@@ -1,6 +1,12 @@
 //! Renders small meshes offscreen and checks the pixels. Runs on any adapter, software
 //! ones included (lavapipe); without one every test fails with the renderer's message.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 use quadrant::plot::mesh::{Mesh, Vertex};
 use quadrant::plot::offscreen::{OffscreenRenderer, RenderError, RgbaImage};
 use quadrant::plot::png_export::{decode_png, encode_png};

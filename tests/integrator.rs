@@ -1,6 +1,12 @@
 //! The adaptive integrator inside the simulator: steps end on the controls' breakpoints,
 //! events land on their roots, and the step adapts to the motion.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::tanker;

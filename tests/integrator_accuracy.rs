@@ -1,6 +1,12 @@
 //! The adaptive integrator against a fine fixed-step reference: every characteristic of
 //! the validation set (Tables 4 and 5) and of the crashbacks within 0.1 %.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::tanker;

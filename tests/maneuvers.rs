@@ -1,5 +1,11 @@
 //! Maneuver mechanics: exact heading events, step-size independence, orders schedules.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::{assert_close, tanker};

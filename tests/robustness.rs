@@ -7,6 +7,12 @@
 //! The property tests take their number of cases from PROPTEST_CASES (256 by default);
 //! a long fuzzing session is `PROPTEST_CASES=200000 cargo test --release --test robustness`.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use proptest::prelude::*;

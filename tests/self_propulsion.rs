@@ -1,5 +1,11 @@
 //! Self-propulsion points of the tanker at 15 kn (docs/model.md §12).
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::{assert_close, tanker};

@@ -1,6 +1,12 @@
 //! The coefficient sensitivity sweep against direct perturbed runs, and the ranking of
 //! known strong and weak effects.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use std::sync::OnceLock;
@@ -10,8 +16,8 @@ use quadrant::characteristics::Characteristics;
 use quadrant::coefficients::{catalogue, find};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, RunSetup, simulate};
-use quadrant::sensitivity::{SensitivityRow, Sweep, SweepSpec, sweep};
 use quadrant::model::ship::Ship;
+use quadrant::sensitivity::{SensitivityRow, Sweep, SweepSpec, sweep};
 use quadrant::ship::file::ShipFile;
 
 fn maneuver(spec: &str) -> Maneuver {

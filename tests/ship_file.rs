@@ -1,6 +1,12 @@
 //! Ship files: the tanker loads, saving round-trips, and every kind of bad
 //! input is rejected with `file:line:` and the field's name.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 use std::path::PathBuf;
 
 use proptest::prelude::*;
@@ -386,7 +392,11 @@ proptest! {
         if let Some((key, _)) = lines[i].split_once(" = ") {
             out[i] = format!("{key} = {value}");
         }
-        let _ = parse_ship_file(&out.join("\n"), ORIGIN);
+        // Either outcome is fine; an error must be one line naming the file.
+        if let Err(e) = parse_ship_file(&out.join("\n"), ORIGIN) {
+            let message = e.to_string();
+            prop_assert!(message.starts_with(ORIGIN) && !message.contains('\n'), "{}", message);
+        }
     }
 
     #[test]

@@ -7,6 +7,12 @@
 //! in any channel. On failure the actual image and a difference image are written to
 //! target/snapshots/. `QUADRANT_BLESS=1 cargo test --test snapshots` rewrites the goldens.
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use std::path::{Path, PathBuf};
@@ -97,11 +103,12 @@ fn check(name: &str, figure: &Figure) {
     let fraction = different.iter().filter(|d| **d).count() as f64 / different.len() as f64;
     if fraction > MAX_DIFFERENT_FRACTION {
         let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/snapshots");
-        let _ = std::fs::create_dir_all(&out);
-        let _ = std::fs::write(
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::write(
             out.join(format!("{name}.actual.png")),
             encode_png(&actual).unwrap(),
-        );
+        )
+        .unwrap();
         // Difference image: red where blocks differ, the golden faded elsewhere.
         let (w, h) = (actual.width / 2, actual.height / 2);
         let pixels = g
@@ -125,10 +132,11 @@ fn check(name: &str, figure: &Figure) {
             height: h,
             pixels,
         };
-        let _ = std::fs::write(
+        std::fs::write(
             out.join(format!("{name}.diff.png")),
             encode_png(&diff).unwrap(),
-        );
+        )
+        .unwrap();
         panic!(
             "{name}: {:.3} % of the image differs from {} (limit {:.1} %); see {}",
             100.0 * fraction,

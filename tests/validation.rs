@@ -1,5 +1,11 @@
 //! Reproduction of the paper's Tables 4 and 5 (the acceptance thresholds).
 
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
 mod common;
 
 use common::tanker;

@@ -105,9 +105,7 @@ impl Characteristic {
         use Characteristic as C;
         match self {
             C::TimeToFirstExecute => entry("T_a_s", "time to first execute", "T_a", "s"),
-            C::FirstExecuteToCheck => {
-                entry("T_b1_s", "first execute to first check", "T_b1", "s")
-            }
+            C::FirstExecuteToCheck => entry("T_b1_s", "first execute to first check", "T_b1", "s"),
             C::CheckToZeroHeading => entry("T_c_s", "first check to zero heading", "T_c", "s"),
             C::ReachTime => entry("T_r_s", "reach time", "T_r", "s"),
             C::SecondExecuteToCheck => {
@@ -142,17 +140,21 @@ impl Characteristic {
             C::SteadyDrift => entry("beta_steady_deg", "steady drift angle", "", "deg"),
             C::SteadyYawRate => entry("r_steady_deg_s", "steady yaw rate", "", "deg/s"),
             C::SteadySpeed => entry("U_steady_kn", "steady speed", "", "kn"),
-            C::SteadySpeedRatio => {
-                entry("U_over_U0", "steady speed over approach speed", "", "-")
-            }
+            C::SteadySpeedRatio => entry("U_over_U0", "steady speed over approach speed", "", "-"),
             C::StopTime => entry("stop_time_s", "stop time", "", "s"),
             C::HeadReach => entry("head_reach_m", "head reach", "", "m"),
-            C::LateralDeviation => {
-                entry("lateral_deviation_m", "lateral deviation at the stop", "", "m")
-            }
-            C::HeadingChange => {
-                entry("heading_change_deg", "heading change at the stop", "", "deg")
-            }
+            C::LateralDeviation => entry(
+                "lateral_deviation_m",
+                "lateral deviation at the stop",
+                "",
+                "m",
+            ),
+            C::HeadingChange => entry(
+                "heading_change_deg",
+                "heading change at the stop",
+                "",
+                "deg",
+            ),
             C::TrackReach => entry("track_reach_m", "track reach", "", "m"),
         }
     }

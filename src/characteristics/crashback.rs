@@ -36,9 +36,7 @@ impl CrashbackCharacteristics {
             (C::StopTime, self.stop_time_s),
             (C::HeadReach, self.head_reach_m),
             (C::LateralDeviation, self.lateral_deviation_m),
-            (C::HeadingChange,
-                self.heading_change_rad.map(rad_to_deg),
-            ),
+            (C::HeadingChange, self.heading_change_rad.map(rad_to_deg)),
             (C::TrackReach, self.track_reach_m),
         ]
     }

@@ -75,8 +75,14 @@ impl ZigzagCharacteristics {
             (C::FirstOvershoot, self.overshoot1_rad.map(rad_to_deg)),
             (C::SecondOvershoot, self.overshoot2_rad.map(rad_to_deg)),
             (C::LargestLateralDeviation, self.y0_max_m),
-            (C::LargestYawRateToFirstCheck, self.r_max1_rad_s.map(rad_to_deg)),
-            (C::LargestYawRateToSecondCheck, self.r_max2_rad_s.map(rad_to_deg)),
+            (
+                C::LargestYawRateToFirstCheck,
+                self.r_max1_rad_s.map(rad_to_deg),
+            ),
+            (
+                C::LargestYawRateToSecondCheck,
+                self.r_max2_rad_s.map(rad_to_deg),
+            ),
         ]
     }
 }

@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-
 use super::{ShipArgs, to_json};
 use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristics;
@@ -72,7 +71,8 @@ pub fn run(args: RunArgs) -> Result<String, String> {
             args.size,
             args.png.as_deref(),
             args.svg.as_deref(),
-        ).map_err(|e| e.to_string())?;
+        )
+        .map_err(|e| e.to_string())?;
     }
     let mut columns: Vec<(&str, Option<f64>)> = Characteristics::of(&run)
         .values()
@@ -106,12 +106,14 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         return to_json(&object);
     }
     let mut out = String::new();
-    out.push_str(&format!("{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
+    out.push_str(&format!(
+        "{}, {}, approach {:.2} kn at {:.2} RPM (steam {:.3})",
         ship.name,
         setup.condition,
         m_s_to_knots(setup.approach_speed_m_s),
         rps_to_rpm(run.approach.shaft_rate_rps),
-        run.approach.steam_fraction));
+        run.approach.steam_fraction
+    ));
     out.push('\n');
     for (name, value) in columns {
         let shown = value.map_or("-".to_string(), |v| format!("{v:.3}"));

@@ -96,7 +96,8 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
             args.size,
             args.png.as_deref(),
             args.svg.as_deref(),
-        ).map_err(|e| e.to_string())?;
+        )
+        .map_err(|e| e.to_string())?;
     }
     Ok(table(&result, &context))
 }
@@ -165,22 +166,29 @@ fn write_csv(result: &Sweep, path: &Path) -> Result<(), String> {
 fn table(result: &Sweep, context: &str) -> String {
     let p = result.percent;
     let mut out = String::new();
-    out.push_str(&format!("{context}: {} = {:.4} unperturbed; each coefficient moved by -{p} % and +{p} %",
-        result.characteristic.label(), result.base));
+    out.push_str(&format!(
+        "{context}: {} = {:.4} unperturbed; each coefficient moved by -{p} % and +{p} %",
+        result.characteristic.label(),
+        result.base
+    ));
     out.push('\n');
-    out.push_str(&format!("  {:<22} {:<26} {:>12} {:>12}",
+    out.push_str(&format!(
+        "  {:<22} {:<26} {:>12} {:>12}",
         "coefficient",
         "group",
         format!("at -{p} %"),
-        format!("at +{p} %")));
+        format!("at +{p} %")
+    ));
     out.push('\n');
     let change = |value: Option<f64>| value.map_or("-".to_string(), |v| format!("{v:+.3} %"));
     for row in &result.rows {
-        out.push_str(&format!("  {:<22} {:<26} {:>12} {:>12}",
+        out.push_str(&format!(
+            "  {:<22} {:<26} {:>12} {:>12}",
             row.symbol,
             row.group.title(),
             change(row.minus.change_percent(result.base)),
-            change(row.plus.change_percent(result.base))));
+            change(row.plus.change_percent(result.base))
+        ));
         if let Some(error) = row.error(p) {
             out.push_str(&format!("  ({error})"));
         }

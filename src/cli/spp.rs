@@ -2,7 +2,6 @@
 
 use serde::Serialize;
 
-
 use super::{ShipArgs, to_json};
 use quadrant::self_propulsion::self_propulsion_point;
 use quadrant::units::{m_s_to_knots, rps_to_rpm};
@@ -51,20 +50,28 @@ pub fn run(args: SppArgs) -> Result<String, String> {
         return to_json(&report);
     }
     let mut out = String::new();
-    out.push_str(&format!("{} self-propulsion point, {} at {:.2} kn",
-        ship.name, report.condition, report.speed_kn));
+    out.push_str(&format!(
+        "{} self-propulsion point, {} at {:.2} kn",
+        ship.name, report.condition, report.speed_kn
+    ));
     out.push('\n');
     out.push_str(&format!("  propeller rate   {:8.2} RPM", report.n_rpm));
     out.push('\n');
-    out.push_str(&format!("  steam            {:8.3} of rated",
-        report.steam_fraction));
+    out.push_str(&format!(
+        "  steam            {:8.3} of rated",
+        report.steam_fraction
+    ));
     out.push('\n');
-    out.push_str(&format!("  power            {:8.3} of rated",
-        report.power_fraction));
+    out.push_str(&format!(
+        "  power            {:8.3} of rated",
+        report.power_fraction
+    ));
     out.push('\n');
     if report.propellers > 1 {
-        out.push_str(&format!("                   {:8.3} of one turbine's rated power (the paper's count)",
-            report.power_fraction_of_one_turbine));
+        out.push_str(&format!(
+            "                   {:8.3} of one turbine's rated power (the paper's count)",
+            report.power_fraction_of_one_turbine
+        ));
         out.push('\n');
     }
     let each = if report.propellers > 1 {
@@ -72,10 +79,15 @@ pub fn run(args: SppArgs) -> Result<String, String> {
     } else {
         String::new()
     };
-    out.push_str(&format!("  thrust           {:8.1} kN{each}", report.thrust_kn));
+    out.push_str(&format!(
+        "  thrust           {:8.1} kN{each}",
+        report.thrust_kn
+    ));
     out.push('\n');
-    out.push_str(&format!("  torque           {:8.1} kN m{each}",
-        report.torque_knm));
+    out.push_str(&format!(
+        "  torque           {:8.1} kN m{each}",
+        report.torque_knm
+    ));
     out.push('\n');
     Ok(out)
 }

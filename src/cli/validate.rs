@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-
 use super::{load_ship, to_json};
 use quadrant::validate::{ReferenceTables, TableReport, validate};
 
@@ -56,8 +55,10 @@ pub fn run(args: ValidateArgs) -> Result<String, String> {
 }
 
 fn print_table(out: &mut String, title: &str, table: &TableReport) {
-    out.push_str(&format!("{title}: median |error| {:.2} %, max {:.2} %",
-        table.median_abs_err_pct, table.max_abs_err_pct));
+    out.push_str(&format!(
+        "{title}: median |error| {:.2} %, max {:.2} %",
+        table.median_abs_err_pct, table.max_abs_err_pct
+    ));
     out.push('\n');
     for row in &table.rows {
         out.push_str(&format!("  {}", row.label));
@@ -69,8 +70,10 @@ fn print_table(out: &mut String, title: &str, table: &TableReport) {
             let error = cell
                 .abs_err_pct
                 .map_or("-".to_string(), |e| format!("{e:.2} %"));
-            out.push_str(&format!("    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
-                cell.column, cell.paper, simulated, error));
+            out.push_str(&format!(
+                "    {:<20} paper {:>10}  simulated {:>10}  |error| {:>8}",
+                cell.column, cell.paper, simulated, error
+            ));
             out.push('\n');
         }
     }

@@ -36,6 +36,7 @@ macro_rules! spec {
 }
 
 /// Every scalar coefficient, in group and file order.
+#[expect(clippy::too_many_lines, reason = "a table, one entry per coefficient")]
 pub(super) fn scalars() -> Vec<Spec> {
     use Group::*;
     use Rule::*;

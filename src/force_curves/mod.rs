@@ -14,8 +14,8 @@
 
 use std::f64::consts::PI;
 
-use crate::model::{Force3, Velocity};
 use crate::model::ship::Ship;
+use crate::model::{Force3, Velocity};
 
 /// Step of the angle grids of Figs. 5, 6, 7, 9 and 10.
 pub const ANGLE_STEP_DEG: f64 = 1.0;

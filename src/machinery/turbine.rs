@@ -2,7 +2,6 @@
 
 use std::f64::consts::PI;
 
-
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Turbine {
     pub rated_power_w: f64,

@@ -11,8 +11,8 @@ use thiserror::Error;
 
 use crate::condition::{Condition, EngineControl};
 use crate::model::motion::ShipState;
-use crate::self_propulsion::{SelfPropulsionError, SelfPropulsionPoint, self_propulsion_point};
 use crate::model::ship::Ship;
+use crate::self_propulsion::{SelfPropulsionError, SelfPropulsionPoint, self_propulsion_point};
 use crate::simulation::controls::{EngineSetting, Ramp};
 use crate::simulation::history::History;
 use crate::simulation::{Integrator, SimulationError, Simulator};

@@ -176,11 +176,7 @@ mod tests {
         let limit = 21f64.to_radians();
         let ct = PropellerCurve::new(limit, [-0.833, 1.02, -0.332], [0.099, -0.671]);
         // The table prints 10 C_Q*.
-        let cq = PropellerCurve::new(
-            limit,
-            [-0.1171, 0.1378, -0.0235],
-            [0.0158, -0.0824],
-        );
+        let cq = PropellerCurve::new(limit, [-0.1171, 0.1378, -0.0235], [0.0158, -0.0824]);
         Propeller {
             count: 1,
             symmetric_pair: false,

@@ -48,7 +48,10 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), SizeError> {
 }
 
 /// The laid-out figure as PNG bytes, rendered by `renderer`.
-pub fn png_bytes(renderer: &mut OffscreenRenderer, placed: &Layout) -> Result<Vec<u8>, RenderError> {
+pub fn png_bytes(
+    renderer: &mut OffscreenRenderer,
+    placed: &Layout,
+) -> Result<Vec<u8>, RenderError> {
     let image = renderer.render(&tessellate(&placed.scene))?;
     encode_png(&image)
 }
@@ -89,7 +92,10 @@ mod tests {
         assert_eq!(parse_size("1200x800"), Ok((1200, 800)));
         assert_eq!(parse_size(" 3000X2000 "), Ok((3000, 2000)));
         for bad in ["1200", "0x800", "12x8", "99999x800", "axb", "1200x-5"] {
-            let message = parse_size(bad).err().map(|e| e.to_string()).unwrap_or_default();
+            let message = parse_size(bad)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default();
             assert!(
                 message.contains(bad.trim()) && message.contains("WxH"),
                 "{bad}: {message}"

@@ -359,9 +359,9 @@ impl Targets {
         self.readback
             .slice(..)
             .map_async(wgpu::MapMode::Read, move |result| {
-                // The receiver outlives the poll below; a failed send only means the
-                // render already gave up.
-                let _ = sender.send(result);
+                // The receiver outlives the poll below; if the render already gave
+                // up, nobody is left to tell, and the mapping is dropped with it.
+                sender.send(result).ok();
             });
         device
             .poll(wgpu::PollType::wait_indefinitely())

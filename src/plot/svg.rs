@@ -1,7 +1,6 @@
 //! SVG export of a [`Scene`]: vector strokes with the same dash patterns, filled
 //! polygons, and real text (selectable and searchable in a report).
 
-
 use super::dash::dash_lengths_px;
 use super::figure::Dash;
 use super::font::SVG_FONT_FAMILY;
@@ -48,12 +47,16 @@ fn points(points: &[[f64; 2]]) -> String {
 pub fn to_svg(scene: &Scene) -> String {
     let (w, h) = (scene.width_px, scene.height_px);
     let mut out = String::new();
-    out.push_str(&format!(r#"<?xml version="1.0" encoding="UTF-8"?>"#));
+    out.push_str(r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     out.push('\n');
-    out.push_str(&format!(r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#));
+    out.push_str(&format!(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
+    ));
     out.push('\n');
-    out.push_str(&format!(r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
-        scene.background.hex()));
+    out.push_str(&format!(
+        r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
+        scene.background.hex()
+    ));
     out.push('\n');
     for item in &scene.items {
         match item {
@@ -85,10 +88,12 @@ pub fn to_svg(scene: &Scene) -> String {
                 out.push('\n');
             }
             Item::Fill { points: pts, color } => {
-                out.push_str(&format!(r#"<polygon points="{}" fill="{}" fill-opacity="{}" fill-rule="evenodd"/>"#,
+                out.push_str(&format!(
+                    r#"<polygon points="{}" fill="{}" fill-opacity="{}" fill-rule="evenodd"/>"#,
                     points(pts),
                     color.hex(),
-                    number(color.opacity())));
+                    number(color.opacity())
+                ));
                 out.push('\n');
             }
             Item::Text {

@@ -120,7 +120,11 @@ pub fn propeller(file: &PropellerFile) -> Propeller {
 fn propeller_curve(file: &PropellerCurveFile, scale: f64) -> PropellerCurve {
     PropellerCurve::new(
         file.low_eps_limit_deg.to_radians(),
-        [file.r#const / scale, file.cos_eps / scale, file.sin_eps / scale],
+        [
+            file.r#const / scale,
+            file.cos_eps / scale,
+            file.sin_eps / scale,
+        ],
         [file.cos_abs_cos / scale, file.sin_abs_sin / scale],
     )
 }

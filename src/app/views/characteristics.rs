@@ -64,9 +64,11 @@ impl CharacteristicsView {
                 for (i, (name, _)) in rows.iter().enumerate() {
                     let now = current.as_ref().and_then(|c| c.get(i)).and_then(|c| c.1);
                     let before = ghost.as_ref().and_then(|c| c.get(i)).and_then(|c| c.1);
-                    let printed = paper
-                        .as_ref()
-                        .and_then(|p| p.iter().find(|(column, _)| column == name.key()).map(|(_, v)| *v));
+                    let printed = paper.as_ref().and_then(|p| {
+                        p.iter()
+                            .find(|(column, _)| column == name.key())
+                            .map(|(_, v)| *v)
+                    });
                     ui.monospace(name.key());
                     ui.monospace(cell(now));
                     ui.monospace(cell(before));

@@ -10,9 +10,9 @@ use super::ViewContext;
 use crate::app::plot_view::PlotView;
 use crate::app::run_identity::RunIdentity;
 use crate::app::session::Session;
+use crate::model::ship::Ship;
 use crate::plot::figure::{Dash, Figure};
 use crate::plot::figures::{FigureName, LabelledRun, build};
-use crate::model::ship::Ship;
 use crate::ship::validate::validate;
 
 /// The ship the figures show: the edited one where its values are valid, else the

@@ -170,7 +170,10 @@ impl SensitivityView {
         let maneuver = session.editor.maneuver().ok();
         ui.horizontal(|ui| {
             let label = ui.label("Characteristic");
-            let names = maneuver.as_ref().map(characteristics_of).unwrap_or_default();
+            let names = maneuver
+                .as_ref()
+                .map(characteristics_of)
+                .unwrap_or_default();
             let selected = self
                 .characteristic
                 .filter(|c| names.contains(c))

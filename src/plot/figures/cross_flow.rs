@@ -2,8 +2,8 @@
 //! with its mean over the length.
 
 use crate::force_curves;
-use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 use crate::model::ship::Ship;
+use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 
 use super::style;
 

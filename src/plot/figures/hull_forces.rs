@@ -5,9 +5,9 @@
 use crate::force_curves::{
     self, CrossFlowTermCurves, HullForceCurves, HullForcePoint, MechanismShares,
 };
+use crate::model::ship::Ship;
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
-use crate::model::ship::Ship;
 
 use super::style;
 

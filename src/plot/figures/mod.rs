@@ -15,8 +15,8 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::maneuver::ManeuverRun;
-use crate::plot::figure::Figure;
 use crate::model::ship::Ship;
+use crate::plot::figure::Figure;
 pub use trajectory::HullOutline;
 
 pub use style::RunStyle;

@@ -2,8 +2,8 @@
 //! the rudder's lift and drag coefficients (Eqs. (55)-(56), Table 3).
 
 use crate::force_curves;
-use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, Panel, Series};
 use crate::model::ship::Ship;
+use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, Panel, Series};
 
 use super::style;
 

@@ -4,9 +4,9 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use crate::model::ship::Ship;
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
-use crate::model::ship::Ship;
 use crate::simulation::history::{Component, History};
 
 use super::LabelledRun;

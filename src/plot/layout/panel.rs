@@ -19,11 +19,10 @@ pub(super) fn draw_panel(
 ) {
     let s = m.scale;
     let r = placed.rect;
-    let axis_ticks =
-        |axis: &Axis, range: [f64; 2], target: usize| match axis.tick_step {
-            Some(step) => ticks_every(range[0], range[1], step, target),
-            None => ticks(range[0], range[1], target),
-        };
+    let axis_ticks = |axis: &Axis, range: [f64; 2], target: usize| match axis.tick_step {
+        Some(step) => ticks_every(range[0], range[1], step, target),
+        None => ticks(range[0], range[1], target),
+    };
     let x_ticks = axis_ticks(&panel.x, placed.x_range, targets.0);
     let y_ticks = if panel.y.categories.is_empty() {
         axis_ticks(&panel.y, placed.y_range, targets.1)
