@@ -184,6 +184,10 @@ fn maneuver_kind(maneuver: &Maneuver) -> &'static str {
         Maneuver::Zigzag(_) => "a zigzag",
         Maneuver::Turning(_) => "a turning circle",
         Maneuver::Crashback(_) => "a crashback",
+        Maneuver::InitialTurning(_) => "an initial turning test",
+        Maneuver::Spiral(_) => "a direct spiral",
+        Maneuver::ReverseSpiral(_) => "a reverse spiral",
+        Maneuver::Pullout(_) => "a pull-out",
         Maneuver::Orders(_) => "a schedule of orders",
     }
 }

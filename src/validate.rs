@@ -232,6 +232,7 @@ pub fn validate_with(
         Maneuver::Zigzag(Zigzag {
             rudder_angle_rad: k[0].to_radians(),
             heading_switch_rad: k[1].to_radians(),
+            port_first: false,
         })
     })?;
     let turns = read_reference(tables.table5.0, tables.table5.1, 2, |k| {
@@ -278,6 +279,7 @@ pub fn paper_values(condition: Condition, maneuver: &Maneuver) -> Option<Vec<(St
             Maneuver::Zigzag(Zigzag {
                 rudder_angle_rad: k[0].to_radians(),
                 heading_switch_rad: k[1].to_radians(),
+                port_first: false,
             })
         }),
         Maneuver::Turning(_) => read_reference(TABLE5_CSV, "table 5", 2, |k| {
@@ -320,6 +322,7 @@ mod tests {
         let zigzag = Maneuver::Zigzag(Zigzag {
             rudder_angle_rad: 20f64.to_radians(),
             heading_switch_rad: 20f64.to_radians(),
+            port_first: false,
         });
         let values = paper_values(Condition::Cprm, &zigzag).unwrap_or_default();
         assert!(values.contains(&("alpha_01_deg".to_string(), 8.5)));
@@ -346,6 +349,7 @@ mod tests {
         let zigzag = Maneuver::Zigzag(Zigzag {
             rudder_angle_rad: 20f64.to_radians(),
             heading_switch_rad: 20f64.to_radians(),
+            port_first: false,
         });
         assert!(paper_reference(PAPER_SHIP_NAME, 15.0, Condition::Cprm, &zigzag).is_some());
         assert!(paper_reference(PAPER_SHIP_NAME, 15.0, Condition::Cprs, &zigzag).is_none());

@@ -72,6 +72,7 @@ fn zigzag_20_20(ship: &Ship, condition: Condition) -> ZigzagCharacteristics {
     let zigzag = Zigzag {
         rudder_angle_rad: 20f64.to_radians(),
         heading_switch_rad: 20f64.to_radians(),
+        port_first: false,
     };
     let run = run(ship, condition, Maneuver::Zigzag(zigzag), None);
     ZigzagCharacteristics::of(&run.history, &zigzag)

@@ -20,6 +20,7 @@ fn zigzag_20_20() -> Maneuver {
     Maneuver::Zigzag(Zigzag {
         rudder_angle_rad: 20f64.to_radians(),
         heading_switch_rad: 20f64.to_radians(),
+        port_first: false,
     })
 }
 

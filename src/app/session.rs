@@ -37,6 +37,8 @@ pub enum SessionError {
 pub enum EditorError {
     #[error("open an orders file (TOML with [[order]] entries) first")]
     NoOrders,
+    #[error("give a trials maneuver on the command line, e.g. --maneuver spiral:25")]
+    NoTrialManeuver,
 }
 
 /// The maneuver editor's state; angles in degrees as the user types them.
@@ -45,9 +47,14 @@ pub struct ManeuverEditor {
     pub kind: ManeuverKind,
     pub zigzag_rudder_deg: f64,
     pub zigzag_heading_deg: f64,
+    /// The first rudder to port (the standard trials' second zigzag).
+    pub zigzag_port_first: bool,
     pub turning_rudder_deg: f64,
     pub crashback_rudder_deg: f64,
     pub orders: Option<OrderSchedule>,
+    /// A trials maneuver from the command line (initial turning, spirals, pull-out),
+    /// run as given.
+    pub trial: Option<Maneuver>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,6 +63,8 @@ pub enum ManeuverKind {
     Turning,
     Crashback,
     Orders,
+    /// A trials maneuver given on the command line; not offered in the editor's list.
+    Trial,
 }
 
 impl ManeuverKind {
@@ -72,6 +81,7 @@ impl ManeuverKind {
             ManeuverKind::Turning => "Turning circle",
             ManeuverKind::Crashback => "Crashback",
             ManeuverKind::Orders => "Timed orders",
+            ManeuverKind::Trial => "Trials maneuver",
         }
     }
 }
@@ -82,9 +92,11 @@ impl Default for ManeuverEditor {
             kind: ManeuverKind::Zigzag,
             zigzag_rudder_deg: 20.0,
             zigzag_heading_deg: 20.0,
+            zigzag_port_first: false,
             turning_rudder_deg: -35.0,
             crashback_rudder_deg: 0.0,
             orders: None,
+            trial: None,
         }
     }
 }
@@ -97,6 +109,7 @@ impl ManeuverEditor {
                 editor.kind = ManeuverKind::Zigzag;
                 editor.zigzag_rudder_deg = z.rudder_angle_rad.to_degrees();
                 editor.zigzag_heading_deg = z.heading_switch_rad.to_degrees();
+                editor.zigzag_port_first = z.port_first;
             }
             Maneuver::Turning(t) => {
                 editor.kind = ManeuverKind::Turning;
@@ -110,6 +123,13 @@ impl ManeuverEditor {
                 editor.kind = ManeuverKind::Orders;
                 editor.orders = Some(o.clone());
             }
+            Maneuver::InitialTurning(_)
+            | Maneuver::Spiral(_)
+            | Maneuver::ReverseSpiral(_)
+            | Maneuver::Pullout(_) => {
+                editor.kind = ManeuverKind::Trial;
+                editor.trial = Some(maneuver.clone());
+            }
         }
         editor
     }
@@ -119,6 +139,7 @@ impl ManeuverEditor {
             ManeuverKind::Zigzag => Maneuver::Zigzag(Zigzag {
                 rudder_angle_rad: self.zigzag_rudder_deg.to_radians(),
                 heading_switch_rad: self.zigzag_heading_deg.to_radians(),
+                port_first: self.zigzag_port_first,
             }),
             ManeuverKind::Turning => Maneuver::Turning(Turning {
                 rudder_angle_rad: self.turning_rudder_deg.to_radians(),
@@ -129,6 +150,7 @@ impl ManeuverEditor {
             ManeuverKind::Orders => {
                 Maneuver::Orders(self.orders.clone().ok_or(EditorError::NoOrders)?)
             }
+            ManeuverKind::Trial => self.trial.clone().ok_or(EditorError::NoTrialManeuver)?,
         })
     }
 
@@ -136,8 +158,14 @@ impl ManeuverEditor {
     pub fn label(&self) -> String {
         match self.kind {
             ManeuverKind::Zigzag => format!(
-                "zigzag {}/{}",
-                self.zigzag_rudder_deg, self.zigzag_heading_deg
+                "zigzag {}/{}{}",
+                self.zigzag_rudder_deg,
+                self.zigzag_heading_deg,
+                if self.zigzag_port_first {
+                    " port first"
+                } else {
+                    ""
+                }
             ),
             ManeuverKind::Turning => format!("turning {} deg", self.turning_rudder_deg),
             ManeuverKind::Crashback => {
@@ -147,6 +175,10 @@ impl ManeuverEditor {
                 .orders
                 .as_ref()
                 .map_or("orders".into(), |o| format!("orders {}", o.origin)),
+            ManeuverKind::Trial => self
+                .trial
+                .as_ref()
+                .map_or("trials maneuver".into(), Maneuver::label),
         }
     }
 }

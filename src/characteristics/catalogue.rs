@@ -3,8 +3,9 @@
 //! Maneuvers report their values keyed by [`Characteristic`]; the command line, JSON,
 //! CSV, the app's views and the sensitivity sweep all read names from here.
 
-/// One characteristic of Table 4 (zigzag), Table 5 (turning circle) or a crashback.
-/// `docs/model.md` defines each.
+/// One characteristic of Table 4 (zigzag), Table 5 (turning circle), a crashback, or
+/// one of the standard trials' maneuvers. `docs/model.md` and `docs/trials.md` define
+/// each.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Characteristic {
     // Table 4.
@@ -38,6 +39,25 @@ pub enum Characteristic {
     LateralDeviation,
     HeadingChange,
     TrackReach,
+    HeadReachOverLength,
+    TrackReachOverLength,
+    // Initial turning.
+    InitialTurningTime,
+    InitialTurningTrack,
+    InitialTurningTrackOverLength,
+    InitialTurningAdvance,
+    // Direct spiral.
+    SpiralLoopWidth,
+    SpiralLoopHeight,
+    SpiralLoopHeightNondimensional,
+    SpiralNeutralRudderAngle,
+    // Reverse spiral.
+    ReverseSpiralNeutralRudderAngle,
+    // Pull-out.
+    PulloutStarboardSteadyYawRate,
+    PulloutStarboardResidualYawRate,
+    PulloutPortSteadyYawRate,
+    PulloutPortResidualYawRate,
 }
 
 /// What the catalogue says of one characteristic.
@@ -49,7 +69,8 @@ pub struct Entry {
     pub title: &'static str,
     /// The paper's symbol, e.g. `alpha_01`; empty where the paper has none.
     pub symbol: &'static str,
-    /// The unit of the reported value: "s", "deg", "m", "deg/s", "kn" or "-".
+    /// The unit of the reported value: "s", "deg", "m", "deg/s", "kn", "L" (ship
+    /// lengths) or "-".
     pub unit: &'static str,
 }
 
@@ -69,8 +90,8 @@ const fn entry(
 
 impl Characteristic {
     /// Every characteristic: Table 4's, then Table 5's, then the crashback's, each in
-    /// its table's column order.
-    pub const ALL: [Characteristic; 28] = [
+    /// its table's column order, then the trials' maneuvers' in their report order.
+    pub const ALL: [Characteristic; 43] = [
         Characteristic::TimeToFirstExecute,
         Characteristic::FirstExecuteToCheck,
         Characteristic::CheckToZeroHeading,
@@ -99,6 +120,21 @@ impl Characteristic {
         Characteristic::LateralDeviation,
         Characteristic::HeadingChange,
         Characteristic::TrackReach,
+        Characteristic::HeadReachOverLength,
+        Characteristic::TrackReachOverLength,
+        Characteristic::InitialTurningTime,
+        Characteristic::InitialTurningTrack,
+        Characteristic::InitialTurningTrackOverLength,
+        Characteristic::InitialTurningAdvance,
+        Characteristic::SpiralLoopWidth,
+        Characteristic::SpiralLoopHeight,
+        Characteristic::SpiralLoopHeightNondimensional,
+        Characteristic::SpiralNeutralRudderAngle,
+        Characteristic::ReverseSpiralNeutralRudderAngle,
+        Characteristic::PulloutStarboardSteadyYawRate,
+        Characteristic::PulloutStarboardResidualYawRate,
+        Characteristic::PulloutPortSteadyYawRate,
+        Characteristic::PulloutPortResidualYawRate,
     ];
 
     pub fn entry(self) -> Entry {
@@ -156,6 +192,91 @@ impl Characteristic {
                 "deg",
             ),
             C::TrackReach => entry("track_reach_m", "track reach", "", "m"),
+            C::HeadReachOverLength => entry(
+                "head_reach_over_L",
+                "stopping head reach in ship lengths",
+                "",
+                "L",
+            ),
+            C::TrackReachOverLength => entry(
+                "track_reach_over_L",
+                "stopping track reach in ship lengths",
+                "",
+                "L",
+            ),
+            C::InitialTurningTime => entry(
+                "initial_turning_time_s",
+                "initial turning: time to the heading change",
+                "",
+                "s",
+            ),
+            C::InitialTurningTrack => entry(
+                "initial_turning_track_m",
+                "initial turning: distance along the track",
+                "",
+                "m",
+            ),
+            C::InitialTurningTrackOverLength => entry(
+                "initial_turning_reach_over_L",
+                "initial turning: distance along the track in ship lengths",
+                "",
+                "L",
+            ),
+            C::InitialTurningAdvance => entry(
+                "initial_turning_advance_m",
+                "initial turning: advance",
+                "",
+                "m",
+            ),
+            C::SpiralLoopWidth => entry("spiral_loop_width_deg", "spiral loop width", "", "deg"),
+            C::SpiralLoopHeight => entry(
+                "spiral_loop_height_deg_s",
+                "spiral loop height",
+                "",
+                "deg/s",
+            ),
+            C::SpiralLoopHeightNondimensional => entry(
+                "spiral_loop_height_nondim",
+                "spiral loop height in r' = r L / U",
+                "",
+                "-",
+            ),
+            C::SpiralNeutralRudderAngle => entry(
+                "spiral_neutral_rudder_deg",
+                "neutral rudder angle of the direct spiral",
+                "delta_0",
+                "deg",
+            ),
+            C::ReverseSpiralNeutralRudderAngle => entry(
+                "reverse_spiral_neutral_rudder_deg",
+                "neutral rudder angle of the reverse spiral",
+                "",
+                "deg",
+            ),
+            C::PulloutStarboardSteadyYawRate => entry(
+                "pullout_starboard_r_steady_deg_s",
+                "pull-out: steady yaw rate of the starboard turn",
+                "",
+                "deg/s",
+            ),
+            C::PulloutStarboardResidualYawRate => entry(
+                "pullout_starboard_r_residual_deg_s",
+                "pull-out: residual yaw rate after the starboard turn",
+                "",
+                "deg/s",
+            ),
+            C::PulloutPortSteadyYawRate => entry(
+                "pullout_port_r_steady_deg_s",
+                "pull-out: steady yaw rate of the port turn",
+                "",
+                "deg/s",
+            ),
+            C::PulloutPortResidualYawRate => entry(
+                "pullout_port_r_residual_deg_s",
+                "pull-out: residual yaw rate after the port turn",
+                "",
+                "deg/s",
+            ),
         }
     }
 

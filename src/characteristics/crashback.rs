@@ -15,10 +15,12 @@ pub struct CrashbackCharacteristics {
     pub heading_change_rad: Option<f64>,
     /// Distance run along the path up to the stop.
     pub track_reach_m: Option<f64>,
+    /// The ship's length, for the reaches in ship lengths (0 where unknown).
+    pub length_m: f64,
 }
 
 impl CrashbackCharacteristics {
-    pub fn of(history: &History) -> Self {
+    pub fn of(history: &History, length_m: f64) -> Self {
         let stop = history.crossing(Component::U, 0.0, 0.0);
         let at = |component| stop.and_then(|t| history.value_at(component, t));
         Self {
@@ -27,6 +29,7 @@ impl CrashbackCharacteristics {
             lateral_deviation_m: at(Component::Y0),
             heading_change_rad: at(Component::Psi),
             track_reach_m: stop.and_then(|t| track_at(history, t)),
+            length_m,
         }
     }
 
@@ -38,12 +41,20 @@ impl CrashbackCharacteristics {
             (C::LateralDeviation, self.lateral_deviation_m),
             (C::HeadingChange, self.heading_change_rad.map(rad_to_deg)),
             (C::TrackReach, self.track_reach_m),
+            (C::HeadReachOverLength, self.in_lengths(self.head_reach_m)),
+            (C::TrackReachOverLength, self.in_lengths(self.track_reach_m)),
         ]
+    }
+
+    fn in_lengths(&self, distance_m: Option<f64>) -> Option<f64> {
+        distance_m
+            .filter(|_| self.length_m > 0.0)
+            .map(|d| d / self.length_m)
     }
 }
 
 /// The distance run at `time_s`, linear between samples.
-fn track_at(history: &History, time_s: f64) -> Option<f64> {
+pub(crate) fn track_at(history: &History, time_s: f64) -> Option<f64> {
     let samples = &history.samples;
     let after = samples.partition_point(|s| s.time_s < time_s);
     let b = samples.get(after)?;

@@ -6,6 +6,10 @@
 
 pub mod catalogue;
 pub mod crashback;
+pub mod initial_turning;
+pub mod pullout;
+pub mod reverse_spiral;
+pub mod spiral;
 pub mod turning;
 pub mod zigzag;
 
@@ -22,6 +26,10 @@ pub enum Characteristics {
     Zigzag(zigzag::ZigzagCharacteristics),
     Turning(turning::TurningCharacteristics),
     Crashback(crashback::CrashbackCharacteristics),
+    InitialTurning(initial_turning::InitialTurningCharacteristics),
+    Spiral(spiral::SpiralResult),
+    ReverseSpiral(reverse_spiral::ReverseSpiralResult),
+    Pullout(pullout::PulloutResult),
     /// A schedule of orders has no standard characteristics.
     None,
 }
@@ -37,9 +45,31 @@ impl Characteristics {
                 t,
                 run.setup.approach_speed_m_s,
             )),
-            Maneuver::Crashback(_) => {
-                Characteristics::Crashback(crashback::CrashbackCharacteristics::of(&run.history))
+            Maneuver::Crashback(_) => Characteristics::Crashback(
+                crashback::CrashbackCharacteristics::of(&run.history, run.length_m),
+            ),
+            Maneuver::InitialTurning(t) => Characteristics::InitialTurning(
+                initial_turning::InitialTurningCharacteristics::of(&run.history, t, run.length_m),
+            ),
+            Maneuver::Spiral(s) => Characteristics::Spiral(spiral::SpiralResult::of(
+                &run.history,
+                &run.steps,
+                s,
+                run.length_m,
+            )),
+            Maneuver::ReverseSpiral(_) => {
+                let ship_time_s = run.length_m / run.setup.approach_speed_m_s.abs().max(1e-3);
+                Characteristics::ReverseSpiral(reverse_spiral::ReverseSpiralResult::of(
+                    &run.history,
+                    &run.steps,
+                    ship_time_s,
+                ))
             }
+            Maneuver::Pullout(_) => Characteristics::Pullout(pullout::PulloutResult::of(
+                &run.history,
+                &run.steps,
+                run.length_m,
+            )),
             Maneuver::Orders(_) => Characteristics::None,
         }
     }
@@ -49,6 +79,10 @@ impl Characteristics {
             Characteristics::Zigzag(z) => z.values(),
             Characteristics::Turning(t) => t.values(),
             Characteristics::Crashback(c) => c.values(),
+            Characteristics::InitialTurning(t) => t.values(),
+            Characteristics::Spiral(s) => s.values(),
+            Characteristics::ReverseSpiral(s) => s.values(),
+            Characteristics::Pullout(p) => p.values(),
             Characteristics::None => Vec::new(),
         }
     }
@@ -69,6 +103,10 @@ pub fn characteristics_of(maneuver: &Maneuver) -> Vec<Characteristic> {
         Maneuver::Zigzag(_) => Characteristics::Zigzag(Default::default()),
         Maneuver::Turning(_) => Characteristics::Turning(Default::default()),
         Maneuver::Crashback(_) => Characteristics::Crashback(Default::default()),
+        Maneuver::InitialTurning(_) => Characteristics::InitialTurning(Default::default()),
+        Maneuver::Spiral(_) => Characteristics::Spiral(Default::default()),
+        Maneuver::ReverseSpiral(_) => Characteristics::ReverseSpiral(Default::default()),
+        Maneuver::Pullout(_) => Characteristics::Pullout(Default::default()),
         Maneuver::Orders(_) => Characteristics::None,
     };
     empty.values().into_iter().map(|(c, _)| c).collect()
@@ -95,10 +133,21 @@ mod tests {
         assert_eq!(turning.len(), 12);
         assert_eq!(turning[3], Characteristic::TacticalDiameter);
         let crashback = of("crashback:0");
-        assert_eq!(crashback.len(), 5);
+        assert_eq!(crashback.len(), 7);
         assert_eq!(crashback[1], Characteristic::HeadReach);
+        assert_eq!(crashback[6], Characteristic::TrackReachOverLength);
+        let initial = of("initial-turning:10");
+        assert_eq!(initial[2], Characteristic::InitialTurningTrackOverLength);
+        let spiral = of("spiral:25");
+        assert_eq!(spiral.len(), 4);
+        let reverse = of("reverse-spiral:0.6");
+        let pullout = of("pullout:20");
+        assert_eq!(pullout.len(), 4);
         // Together they are the whole catalogue, in its order.
-        let all: Vec<_> = [zigzag, turning, crashback].concat();
+        let all: Vec<_> = [
+            zigzag, turning, crashback, initial, spiral, reverse, pullout,
+        ]
+        .concat();
         assert_eq!(all, Characteristic::ALL.to_vec());
     }
 }

@@ -31,18 +31,20 @@ pub struct ZigzagCharacteristics {
 impl ZigzagCharacteristics {
     pub fn of(history: &History, zigzag: &Zigzag) -> Self {
         let psi_s = zigzag.heading_switch_rad;
+        // The first execute's heading: +psi_s starboard first, -psi_s port first.
+        let first = zigzag.first_side() * psi_s;
         let check_after = |execute: f64| history.crossing(Component::R, 0.0, execute + PAST_ROOT_S);
         let overshoot = |check: f64| {
             history
                 .value_at(Component::Psi, check)
                 .map(|psi| psi.abs() - psi_s)
         };
-        let execute1 = history.crossing(Component::Psi, psi_s, 0.0);
+        let execute1 = history.crossing(Component::Psi, first, 0.0);
         let check1 = execute1.and_then(check_after);
         let zero = check1.and_then(|c| history.crossing(Component::Psi, 0.0, c + PAST_ROOT_S));
-        let execute2 = check1.and_then(|c| history.crossing(Component::Psi, -psi_s, c));
+        let execute2 = check1.and_then(|c| history.crossing(Component::Psi, -first, c));
         let check2 = execute2.and_then(check_after);
-        let execute3 = check2.and_then(|c| history.crossing(Component::Psi, psi_s, c));
+        let execute3 = check2.and_then(|c| history.crossing(Component::Psi, first, c));
         let check3 = execute3.and_then(check_after);
         let difference = |a: Option<f64>, b: Option<f64>| Some(b? - a?);
         Self {

@@ -115,9 +115,13 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         run.approach.steam_fraction
     ));
     out.push('\n');
+    let width = columns
+        .iter()
+        .map(|(name, _)| name.len())
+        .fold(22, usize::max);
     for (name, value) in columns {
         let shown = value.map_or("-".to_string(), |v| format!("{v:.3}"));
-        out.push_str(&format!("  {name:<22} {shown:>12}"));
+        out.push_str(&format!("  {name:<width$} {shown:>12}"));
         out.push('\n');
     }
     Ok(out)

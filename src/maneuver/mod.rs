@@ -1,9 +1,15 @@
-//! The maneuvers of Sect. 3: zigzag, turning circle, crashback, and a general schedule
-//! of timed orders. Each starts in steady straight motion at the self-propulsion point.
+//! The maneuvers of Sect. 3 (zigzag, turning circle, crashback), the standard trials'
+//! initial turning, spirals and pull-out (docs/trials.md), and a general schedule of
+//! timed orders. Each starts in steady straight motion at the self-propulsion point.
 
 pub mod crashback;
+pub mod initial_turning;
 pub mod orders;
+pub mod pullout;
+pub mod reverse_spiral;
 pub mod spec;
+pub mod spiral;
+pub mod steady;
 pub mod turning;
 pub mod zigzag;
 
@@ -59,6 +65,10 @@ pub struct ManeuverRun {
     pub setup: RunSetup,
     pub approach: SelfPropulsionPoint,
     pub history: History,
+    /// The ship's length L, for characteristics in ship lengths and r' = r L / U.
+    pub length_m: f64,
+    /// The held orders of a spiral, pull-out or reverse spiral; empty otherwise.
+    pub steps: Vec<steady::HeldStep>,
 }
 
 /// A simulator in steady straight motion at the self-propulsion point of `setup`.
@@ -113,18 +123,35 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
                 .to_owned(),
         ));
     }
+    if setup.maneuver.holds_steady_states() && setup.approach_speed_m_s <= 0.0 {
+        return Err(ManeuverError::Invalid(
+            "spirals and pull-outs are measured in ship lengths per approach speed: give an approach speed above 0 kn"
+                .to_owned(),
+        ));
+    }
     let (mut simulator, approach) = start(ship, setup)?;
+    let steadiness = steady::Steadiness::new(ship.hull.length_m, setup.approach_speed_m_s);
+    let mut steps = Vec::new();
     match &setup.maneuver {
         Maneuver::Zigzag(z) => zigzag::run(&mut simulator, z, setup.duration_s)?,
         Maneuver::Turning(t) => turning::run(&mut simulator, t, setup.duration_s)?,
+        Maneuver::InitialTurning(t) => initial_turning::run(&mut simulator, t, setup.duration_s)?,
         Maneuver::Crashback(c) => {
             crashback::run(&mut simulator, setup.condition, c, setup.duration_s)?
         }
+        Maneuver::Spiral(s) => steps = spiral::run(&mut simulator, s, &steadiness)?,
+        Maneuver::ReverseSpiral(s) => {
+            let max = ship.steering_gear.max_angle_rad;
+            steps = reverse_spiral::run(&mut simulator, s, &steadiness, max)?;
+        }
+        Maneuver::Pullout(p) => steps = pullout::run(&mut simulator, p, &steadiness)?,
         Maneuver::Orders(o) => orders::run(&mut simulator, setup.condition, o, setup.duration_s)?,
     }
     Ok(ManeuverRun {
         setup: setup.clone(),
         approach,
         history: simulator.into_history(),
+        length_m: ship.hull.length_m,
+        steps,
     })
 }

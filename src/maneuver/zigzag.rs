@@ -1,5 +1,6 @@
-//! The zigzag delta_m/psi_s (Table 4): helm to starboard at t = 0, reversed each time
-//! the heading reaches +-psi_s. Reversals are events located between steps.
+//! The zigzag delta_m/psi_s (Table 4): helm to starboard at t = 0 (or to port, for the
+//! port-first zigzag of the standard trials), reversed each time the heading reaches
+//! +-psi_s. Reversals are events located between steps.
 
 use crate::simulation::{SimulationError, Simulator, Stop};
 
@@ -7,6 +8,15 @@ use crate::simulation::{SimulationError, Simulator, Stop};
 pub struct Zigzag {
     pub rudder_angle_rad: f64,
     pub heading_switch_rad: f64,
+    /// The first rudder to port; the paper's zigzags go to starboard first.
+    pub port_first: bool,
+}
+
+impl Zigzag {
+    /// The sign of the first heading change: +1 to starboard, -1 to port.
+    pub fn first_side(&self) -> f64 {
+        if self.port_first { -1.0 } else { 1.0 }
+    }
 }
 
 /// Without a fixed duration the run ends at the fourth execute, after the third check
@@ -20,9 +30,9 @@ pub fn run(
     duration_s: Option<f64>,
 ) -> Result<(), SimulationError> {
     let end = duration_s.unwrap_or(MAX_DURATION_S);
-    // Starboard helm first: delta = -delta_m, so psi grows toward +psi_s.
-    simulator.order_helm(-zigzag.rudder_angle_rad);
-    let mut direction = 1.0;
+    // Starboard helm (delta = -delta_m) makes psi grow toward +psi_s; port, the reverse.
+    let mut direction = zigzag.first_side();
+    simulator.order_helm(-direction * zigzag.rudder_angle_rad);
     let mut executes = 0;
     loop {
         let target = direction * zigzag.heading_switch_rad;

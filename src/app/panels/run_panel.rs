@@ -78,6 +78,9 @@ fn maneuver_rows(ui: &mut egui::Ui, editor: &mut ManeuverEditor) -> Option<Strin
             ui.label("Heading psi_s");
             angle(ui, &mut editor.zigzag_heading_deg, 1.0..=90.0);
             ui.end_row();
+            ui.label("First rudder");
+            ui.checkbox(&mut editor.zigzag_port_first, "to port");
+            ui.end_row();
         }
         ManeuverKind::Turning => {
             ui.label("Rudder (+ port)");
@@ -101,6 +104,11 @@ fn maneuver_rows(ui: &mut egui::Ui, editor: &mut ManeuverEditor) -> Option<Strin
                     Err(e) => message = Some(e.to_string()),
                 }
             }
+            ui.end_row();
+        }
+        ManeuverKind::Trial => {
+            ui.label("Given as");
+            ui.label(editor.label());
             ui.end_row();
         }
     }

@@ -60,6 +60,10 @@ fn default_characteristic(maneuver: &Maneuver) -> Option<Characteristic> {
         Maneuver::Zigzag(_) => Some(Characteristic::FirstOvershoot),
         Maneuver::Turning(_) => Some(Characteristic::TacticalDiameter),
         Maneuver::Crashback(_) => Some(Characteristic::HeadReach),
+        Maneuver::InitialTurning(_) => Some(Characteristic::InitialTurningTrack),
+        Maneuver::Spiral(_) => Some(Characteristic::SpiralLoopWidth),
+        Maneuver::ReverseSpiral(_) => Some(Characteristic::ReverseSpiralNeutralRudderAngle),
+        Maneuver::Pullout(_) => Some(Characteristic::PulloutStarboardResidualYawRate),
         Maneuver::Orders(_) => None,
     }
 }

@@ -58,5 +58,7 @@ pub fn run_of_states(ship: &Ship, states: &[ShipState]) -> ManeuverRun {
             power_fraction_of_one_turbine: 0.0,
         },
         history: History { samples },
+        length_m: ship.hull.length_m,
+        steps: Vec::new(),
     }
 }
