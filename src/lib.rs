@@ -23,5 +23,6 @@ pub mod sensitivity;
 pub mod ship;
 pub mod simulation;
 pub mod toml_source;
+pub mod trials;
 pub mod units;
 pub mod validate;

@@ -1,4 +1,4 @@
-//! The command line: `quadrant validate`, `spp`, `run`, `sensitivity` and `plot`. Every error is one line on
+//! The command line: `quadrant validate`, `spp`, `run`, `sensitivity`, `trials` and `plot`. Every error is one line on
 //! stderr and a non-zero exit status.
 
 #[cfg(feature = "app")]
@@ -8,6 +8,7 @@ mod plot;
 mod run;
 mod sensitivity;
 mod spp;
+mod trials;
 mod validate;
 
 use std::io::Write;
@@ -45,6 +46,9 @@ enum Command {
     /// Perturb every coefficient by -p % and +p % and rank their effect on one
     /// characteristic of a maneuver (CSV and a tornado chart).
     Sensitivity(sensitivity::SensitivityArgs),
+    /// Run the IMO MSC.137 standard trials, the spiral and the pull-out, and give the
+    /// verdict on each criterion.
+    Trials(trials::TrialsArgs),
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
@@ -175,6 +179,7 @@ pub fn main() -> ExitCode {
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
         Command::Sensitivity(args) => sensitivity::run(args),
+        Command::Trials(args) => trials::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
         #[cfg(feature = "app")]

@@ -16,7 +16,8 @@ pub struct RunArgs {
     /// Simulation condition: cprm, cprs or csrs.
     #[arg(long, value_parser = super::parse_condition)]
     condition: quadrant::condition::Condition,
-    /// zigzag:DELTA/PSI, turning:DELTA, crashback:DELTA or orders:FILE (degrees;
+    /// zigzag:DELTA/PSI[:port], turning:DELTA, initial-turning:DELTA, crashback:DELTA,
+    /// spiral:DELTA_MAX, reverse-spiral:R'_MAX, pullout:DELTA or orders:FILE (degrees;
     /// negative rudder is starboard).
     #[arg(long, value_name = "SPEC", value_parser = super::parse_maneuver)]
     maneuver: super::ManeuverArg,

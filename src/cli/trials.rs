@@ -1,0 +1,264 @@
+//! `quadrant trials`: the IMO MSC.137 set with the spiral and the pull-out, and the
+//! verdict on each criterion (docs/trials.md).
+
+use std::path::PathBuf;
+
+use serde_json::{Value, json};
+
+use super::{ShipArgs, parse_condition, to_json};
+use quadrant::atomic_write::write_atomically;
+use quadrant::characteristics::pullout::PulloutSide;
+use quadrant::characteristics::spiral::SpiralPoint;
+use quadrant::condition::Condition;
+use quadrant::trials::{Side, TrialsReport, Verdict, run_trials};
+use quadrant::units::{m_s_to_knots, rad_to_deg};
+
+#[derive(Debug, clap::Args)]
+pub struct TrialsArgs {
+    #[command(flatten)]
+    ship: ShipArgs,
+    /// Condition of the runs: cprm, cprs or csrs (default csrs). The crash stop always
+    /// runs with the turbine's steam (csrs).
+    #[arg(long, value_parser = parse_condition)]
+    condition: Option<Condition>,
+    /// Print the verdicts, spiral and pull-out as JSON.
+    #[arg(long)]
+    json: bool,
+    /// Write the criteria table to this CSV file.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+}
+
+pub fn run(args: TrialsArgs) -> Result<String, String> {
+    let ship = args.ship.load()?;
+    let condition = args.condition.unwrap_or(Condition::Csrs);
+    let speed_m_s = args.ship.approach_speed_m_s(&ship);
+    let report = run_trials(&ship, condition, speed_m_s).map_err(|e| e.to_string())?;
+    let speed_source = if args.ship.speed_kn.is_some() {
+        "--speed-kn"
+    } else {
+        "the ship file's approach speed"
+    };
+    if let Some(path) = &args.csv {
+        let bytes = criteria_csv(&report)?;
+        write_atomically(path, &bytes)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    if args.json {
+        return to_json(&report_json(&report, speed_source));
+    }
+    Ok(report_text(&report, speed_source))
+}
+
+fn number(value: Option<f64>) -> Value {
+    value.map_or(Value::Null, Value::from)
+}
+
+fn side_name(side: Option<Side>) -> Value {
+    side.map_or(Value::Null, |s| Value::from(s.name()))
+}
+
+fn verdict_json(v: &Verdict) -> Value {
+    let mut by_side = serde_json::Map::new();
+    for (side, value) in &v.by_side {
+        by_side.insert(side.name().to_string(), number(*value));
+    }
+    json!({
+        "name": v.criterion.name(),
+        "title": v.criterion.title(),
+        "value": number(v.value),
+        "limit": v.limit,
+        "margin": number(v.margin),
+        "unit": v.criterion.unit(),
+        "pass": v.pass,
+        "side": side_name(v.side),
+        "by_side": by_side,
+    })
+}
+
+fn spiral_points(points: &[SpiralPoint]) -> Value {
+    points
+        .iter()
+        .map(|p| {
+            json!({
+                "rudder_deg": rad_to_deg(p.rudder_angle_rad),
+                "r_deg_s": rad_to_deg(p.yaw_rate_rad_s),
+                "r_nondim": p.yaw_rate_nondim,
+                "steady": p.steady,
+            })
+        })
+        .collect()
+}
+
+fn pullout_side(side: Option<PulloutSide>) -> Value {
+    side.map_or(Value::Null, |s| {
+        json!({
+            "r_steady_deg_s": rad_to_deg(s.steady_yaw_rate_rad_s),
+            "r_residual_deg_s": rad_to_deg(s.residual_yaw_rate_rad_s),
+            "r_steady_nondim": s.steady_yaw_rate_nondim,
+            "r_residual_nondim": s.residual_yaw_rate_nondim,
+            "steady": s.steady,
+        })
+    })
+}
+
+fn turning_json(report: &TrialsReport, side: Side) -> Value {
+    let t = report.turning(side);
+    let marks: Vec<Value> = report
+        .heading_marks(side)
+        .iter()
+        .map(|m| {
+            json!({
+                "heading_change_deg": m.heading_change_deg,
+                "time_s": m.time_s,
+                "speed_kn": m_s_to_knots(m.speed_m_s),
+            })
+        })
+        .collect();
+    json!({
+        "advance_m": number(t.and_then(|t| t.advance_m)),
+        "tactical_diameter_m": number(t.and_then(|t| t.tactical_diameter_m.map(f64::abs))),
+        "marks": marks,
+    })
+}
+
+fn report_json(report: &TrialsReport, speed_source: &str) -> Value {
+    let spiral = &report.spiral;
+    let pullout = &report.pullout;
+    let stop = report.crash_stop();
+    json!({
+        "ship": report.ship_name,
+        "condition": report.condition.name(),
+        "crash_stop_condition": report.crash_stop_condition.name(),
+        "speed_kn": m_s_to_knots(report.speed_m_s),
+        "speed_source": speed_source,
+        "L_m": report.length_m,
+        "L_over_V_s": report.l_over_v_s,
+        "pass": report.pass(),
+        "criteria": report.verdicts.iter().map(verdict_json).collect::<Vec<_>>(),
+        "spiral": {
+            "loop_width_deg": rad_to_deg(spiral.loop_width_rad),
+            "loop_height_deg_s": rad_to_deg(spiral.loop_height_rad_s),
+            "loop_height_nondim": spiral.loop_height_nondim,
+            "neutral_rudder_deg": number(spiral.neutral_rudder_angle_rad.map(rad_to_deg)),
+            "unsteady_steps": spiral.unsteady_steps(),
+            "first_pass": spiral_points(&spiral.first_pass),
+            "second_pass": spiral_points(&spiral.second_pass),
+        },
+        "pullout": {
+            "rudder_deg": quadrant::trials::PULLOUT_RUDDER_DEG,
+            "starboard": pullout_side(pullout.starboard),
+            "port": pullout_side(pullout.port),
+        },
+        "turning": {
+            "starboard": turning_json(report, Side::Starboard),
+            "port": turning_json(report, Side::Port),
+        },
+        "stopping": {
+            "stop_time_s": number(stop.and_then(|s| s.stop_time_s)),
+            "head_reach_m": number(stop.and_then(|s| s.head_reach_m)),
+            "track_reach_m": number(stop.and_then(|s| s.track_reach_m)),
+        },
+    })
+}
+
+fn criteria_csv(report: &TrialsReport) -> Result<Vec<u8>, String> {
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let fail = |e: csv::Error| format!("cannot format the CSV: {e}");
+    writer
+        .write_record(["name", "value", "limit", "margin", "unit", "pass", "side"])
+        .map_err(fail)?;
+    let shown = |v: Option<f64>| v.map_or(String::new(), |v| format!("{v}"));
+    for v in &report.verdicts {
+        writer
+            .write_record([
+                v.criterion.name().to_string(),
+                shown(v.value),
+                format!("{}", v.limit),
+                shown(v.margin),
+                v.criterion.unit().to_string(),
+                v.pass.to_string(),
+                v.side.map_or(String::new(), |s| s.name().to_string()),
+            ])
+            .map_err(fail)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|e| format!("cannot format the CSV: {e}"))
+}
+
+fn report_text(report: &TrialsReport, speed_source: &str) -> String {
+    let mut out = format!(
+        "Standard trials (IMO MSC.137(76)): {}, {}, {:.2} kn ({speed_source}), L = {:.1} m, L/V = {:.2} s; crash stop in {}\n\n",
+        report.ship_name,
+        report.condition,
+        m_s_to_knots(report.speed_m_s),
+        report.length_m,
+        report.l_over_v_s,
+        report.crash_stop_condition,
+    );
+    out.push_str(&format!(
+        "  {:<30} {:>9} {:>9} {:>9} {:<4} {:<7} {:<10} {}\n",
+        "criterion", "value", "limit", "margin", "unit", "verdict", "decided by", "test"
+    ));
+    let shown = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
+    for v in &report.verdicts {
+        out.push_str(&format!(
+            "  {:<30} {:>9} {:>9.3} {:>9} {:<4} {:<7} {:<10} {}\n",
+            v.criterion.name(),
+            shown(v.value),
+            v.limit,
+            shown(v.margin),
+            v.criterion.unit(),
+            if v.pass { "pass" } else { "FAIL" },
+            v.side.map_or("-", Side::name),
+            v.criterion.title(),
+        ));
+    }
+    let passed = report.verdicts.iter().filter(|v| v.pass).count();
+    out.push_str(&format!(
+        "  verdict: {} ({passed} of {} criteria hold)\n\n",
+        if report.pass() { "PASS" } else { "FAIL" },
+        report.verdicts.len()
+    ));
+    let s = &report.spiral;
+    out.push_str(&format!(
+        "Direct spiral to {} deg: loop width {:.3} deg, height {:.4} deg/s (r' {:.4}), neutral rudder {} deg, {} unsteady steps\n",
+        quadrant::trials::SPIRAL_MAX_RUDDER_DEG,
+        rad_to_deg(s.loop_width_rad),
+        rad_to_deg(s.loop_height_rad_s),
+        s.loop_height_nondim,
+        shown(s.neutral_rudder_angle_rad.map(rad_to_deg)),
+        s.unsteady_steps(),
+    ));
+    for (side, name) in [
+        (report.pullout.starboard, "starboard"),
+        (report.pullout.port, "port"),
+    ] {
+        if let Some(p) = side {
+            out.push_str(&format!(
+                "Pull-out from {} deg {name}: steady r {:.4} deg/s, residual r {:.4} deg/s (r' {:.4})\n",
+                quadrant::trials::PULLOUT_RUDDER_DEG,
+                rad_to_deg(p.steady_yaw_rate_rad_s),
+                rad_to_deg(p.residual_yaw_rate_rad_s),
+                p.residual_yaw_rate_nondim,
+            ));
+        }
+    }
+    for side in [Side::Starboard, Side::Port] {
+        let marks: Vec<String> = report
+            .heading_marks(side)
+            .iter()
+            .map(|m| {
+                format!(
+                    "{:.0} deg at {:.0} s, {:.1} kn",
+                    m.heading_change_deg,
+                    m.time_s,
+                    m_s_to_knots(m.speed_m_s)
+                )
+            })
+            .collect();
+        out.push_str(&format!("Turn to {}: {}\n", side.name(), marks.join("; ")));
+    }
+    out
+}
