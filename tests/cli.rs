@@ -533,3 +533,57 @@ mod sensitivity {
         assert!(!std::path::Path::new("never.png").exists());
     }
 }
+
+#[test]
+fn trials_json_gives_every_criterion_and_the_spiral() {
+    let (code, stdout, stderr) = output(&["trials", "--json", "--speed-kn", "12"]);
+    assert_eq!(code, 0, "{stderr}");
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(json["speed_kn"], 12.0);
+    assert_eq!(json["speed_source"], "--speed-kn");
+    let l_over_v = json["L_over_V_s"].as_f64().unwrap();
+    assert!((l_over_v - 290.0 / (12.0 * 1852.0 / 3600.0)).abs() < 1e-9);
+    let names: Vec<&str> = json["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "advance_over_L",
+            "tactical_diameter_over_L",
+            "initial_turning_reach_over_L",
+            "zigzag10_first_overshoot_deg",
+            "zigzag10_second_overshoot_deg",
+            "zigzag20_first_overshoot_deg",
+            "stopping_track_reach_over_L"
+        ]
+    );
+    for criterion in json["criteria"].as_array().unwrap() {
+        for key in ["value", "limit", "margin", "unit", "pass", "side"] {
+            assert!(!criterion[key].is_null(), "{key} of {criterion}");
+        }
+    }
+    assert_eq!(json["spiral"]["first_pass"].as_array().unwrap().len(), 19);
+    assert!(json["pullout"]["starboard"]["r_residual_deg_s"].is_number());
+}
+
+#[test]
+fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("criteria.csv");
+    let (code, _, stderr) = output(&["trials", "--csv", path.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stderr}");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "name,value,limit,margin,unit,pass,side");
+    assert_eq!(lines.len(), 8);
+    assert!(
+        lines[7].starts_with("stopping_track_reach_over_L,10.05"),
+        "{}",
+        lines[7]
+    );
+    assert_one_line_error(&["trials", "--speed-kn", "0"], "speed above 0 kn");
+}

@@ -62,6 +62,7 @@ impl Characteristics {
                 Characteristics::ReverseSpiral(reverse_spiral::ReverseSpiralResult::of(
                     &run.history,
                     &run.steps,
+                    run.length_m,
                     ship_time_s,
                 ))
             }

@@ -1,5 +1,5 @@
-//! Reverse-spiral characteristics: for each commanded r', the mean rudder angle and the
-//! mean r' over the point's averaging window (its last
+//! Reverse-spiral characteristics: for each commanded r' = r L / U, the mean rudder
+//! angle and the mean r' over the point's averaging window (its last
 //! [`crate::maneuver::reverse_spiral::AVERAGE_SHIP_TIMES`] T), and the neutral angle
 //! where the mean r' passes zero.
 
@@ -26,15 +26,15 @@ pub struct ReverseSpiralResult {
 
 impl ReverseSpiralResult {
     /// `ship_time_s` is T = L / U0, the controller's time unit.
-    pub fn of(history: &History, steps: &[HeldStep], ship_time_s: f64) -> Self {
+    pub fn of(history: &History, steps: &[HeldStep], length_m: f64, ship_time_s: f64) -> Self {
         let points: Vec<_> = steps
             .iter()
             .filter_map(|step| {
                 let from = step.end_time_s - AVERAGE_SHIP_TIMES * ship_time_s;
-                let (rudder, r) = window_means(history, from, step.end_time_s)?;
+                let (rudder, r) = window_means(history, from, step.end_time_s, length_m)?;
                 Some(ReverseSpiralPoint {
                     commanded_nondim: step.order,
-                    yaw_rate_nondim: r * ship_time_s,
+                    yaw_rate_nondim: r,
                     mean_rudder_angle_rad: rudder,
                     held: step.steady,
                 })
@@ -62,9 +62,12 @@ impl ReverseSpiralResult {
     }
 }
 
-/// Time-weighted means of the rudder angle and the yaw rate over [from, to], by the
+/// Time-weighted means of the rudder angle and of r' = r L / U over [from, to], by the
 /// trapezoidal rule on the recorded samples.
-fn window_means(history: &History, from_s: f64, to_s: f64) -> Option<(f64, f64)> {
+fn window_means(history: &History, from_s: f64, to_s: f64, length_m: f64) -> Option<(f64, f64)> {
+    let r_nondim = |s: &crate::simulation::history::Sample| {
+        crate::maneuver::reverse_spiral::nondimensional_yaw_rate(&s.state, length_m)
+    };
     let samples: Vec<_> = history
         .samples
         .iter()
@@ -74,7 +77,7 @@ fn window_means(history: &History, from_s: f64, to_s: f64) -> Option<(f64, f64)>
     for w in samples.windows(2) {
         let dt = w[1].time_s - w[0].time_s;
         rudder += 0.5 * dt * (w[0].rudder_angle_rad + w[1].rudder_angle_rad);
-        rate += 0.5 * dt * (w[0].state.r_rad_s + w[1].state.r_rad_s);
+        rate += 0.5 * dt * (r_nondim(w[0]) + r_nondim(w[1]));
         span += dt;
     }
     (span > 0.0).then(|| (rudder / span, rate / span))

@@ -81,7 +81,8 @@ fn spiral_points(points: &[SpiralPoint]) -> Value {
         .iter()
         .map(|p| {
             json!({
-                "rudder_deg": rad_to_deg(p.rudder_angle_rad),
+                // The schedule's angles, without their trip through radians.
+                "rudder_deg": (rad_to_deg(p.rudder_angle_rad) * 1e9).round() / 1e9,
                 "r_deg_s": rad_to_deg(p.yaw_rate_rad_s),
                 "r_nondim": p.yaw_rate_nondim,
                 "steady": p.steady,

@@ -1,5 +1,6 @@
 //! The reverse (Bech) spiral: a yaw-rate controller steers the rudder to hold each
-//! commanded nondimensional yaw rate r' = r L / U0, and the mean rudder angle it needs
+//! commanded nondimensional yaw rate r' = r L / U (U the present speed, as in the
+//! direct spiral), and the mean rudder angle it needs
 //! is recorded. Because the controller holds the rate, the points inside an unstable
 //! ship's loop (the branch a direct spiral jumps over) are traced too.
 //!
@@ -11,6 +12,7 @@
 //! [`POINTS`] equal steps, each starting from the state the last one left.
 
 use super::steady::{HeldStep, Steadiness};
+use crate::model::motion::ShipState;
 use crate::simulation::{SimulationError, Simulator};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,6 +42,11 @@ impl ReverseSpiral {
     }
 }
 
+/// r' = r L / U at this state.
+pub fn nondimensional_yaw_rate(state: &ShipState, length_m: f64) -> f64 {
+    state.r_rad_s * length_m / state.speed_m_s().max(1e-9)
+}
+
 /// Runs every point; each step's `order` is its commanded r', and its last
 /// [`AVERAGE_SHIP_TIMES`] T are the averaging window.
 pub fn run(
@@ -49,6 +56,7 @@ pub fn run(
     max_rudder_angle_rad: f64,
 ) -> Result<Vec<HeldStep>, SimulationError> {
     let t = steadiness.ship_time_s;
+    let length_m = t * steadiness.speed_m_s;
     let dt = CONTROL_INTERVAL_SHIP_TIMES * t;
     let mut integral = 0.0;
     let mut steps = Vec::with_capacity(POINTS);
@@ -56,7 +64,7 @@ pub fn run(
         let start = simulator.time_s();
         let end = start + (SETTLE_SHIP_TIMES + AVERAGE_SHIP_TIMES) * t;
         while simulator.time_s() < end - 1e-9 {
-            let error = simulator.state().r_rad_s * t - target;
+            let error = nondimensional_yaw_rate(simulator.state(), length_m) - target;
             integral += error * dt / t;
             // Anti-windup: the integral alone never asks for more than the gear gives.
             integral = integral.clamp(
@@ -72,7 +80,8 @@ pub fn run(
             order: target,
             start_time_s: start,
             end_time_s: simulator.time_s(),
-            steady: (simulator.state().r_rad_s * t - target).abs() <= HELD_WITHIN,
+            steady: (nondimensional_yaw_rate(simulator.state(), length_m) - target).abs()
+                <= HELD_WITHIN,
         });
     }
     Ok(steps)
