@@ -27,6 +27,37 @@ pub struct TrialsArgs {
     /// Write the criteria table to this CSV file.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
+    /// Draw the one-page report (verdicts, turning circles, zigzags, stopping track,
+    /// spiral) to this file: .png or .svg.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "FILE.svg|FILE.png", value_parser = parse_report_path)]
+    report: Option<PathBuf>,
+    /// Canvas size of the report in pixels.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "WxH", default_value = "2400x1400", value_parser = quadrant::plot::export::parse_size)]
+    size: (u32, u32),
+}
+
+/// A report path ending in .png or .svg.
+#[cfg(feature = "plot")]
+fn parse_report_path(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    match report_format(&path) {
+        Some(_) => Ok(path),
+        None => Err(format!(
+            "`{text}` does not end in .png or .svg, the report's two formats"
+        )),
+    }
+}
+
+/// "png" or "svg", from the file name.
+#[cfg(feature = "plot")]
+fn report_format(path: &std::path::Path) -> Option<&'static str> {
+    match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+        "png" => Some("png"),
+        "svg" => Some("svg"),
+        _ => None,
+    }
 }
 
 pub fn run(args: TrialsArgs) -> Result<String, String> {
@@ -43,6 +74,18 @@ pub fn run(args: TrialsArgs) -> Result<String, String> {
         let bytes = criteria_csv(&report)?;
         write_atomically(path, &bytes)
             .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    #[cfg(feature = "plot")]
+    if let Some(path) = &args.report {
+        let figure = quadrant::plot::figures::trials_report::figure(&report);
+        let is_png = report_format(path) == Some("png");
+        let (png, svg) = if is_png {
+            (Some(path.as_path()), None)
+        } else {
+            (None, Some(path.as_path()))
+        };
+        quadrant::plot::export::write_figures(&[figure], args.size, png, svg)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     if args.json {
         return to_json(&report_json(&report, speed_source));

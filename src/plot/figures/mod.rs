@@ -10,6 +10,7 @@ pub mod style;
 pub mod timeseries;
 pub mod tornado;
 pub mod trajectory;
+pub mod trials_report;
 
 use std::fmt;
 use std::str::FromStr;
