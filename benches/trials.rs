@@ -22,10 +22,12 @@ fn benches(c: &mut Criterion) {
     let ship = tanker();
     let speed = ship.approach_speed_m_s;
     c.bench_function("trials: the whole set", |b| {
-        b.iter(|| match run_trials(black_box(&ship), Condition::Csrs, speed) {
-            Ok(report) => report.verdicts.len(),
-            Err(e) => panic!("{e}"),
-        })
+        b.iter(
+            || match run_trials(black_box(&ship), Condition::Csrs, speed) {
+                Ok(report) => report.verdicts.len(),
+                Err(e) => panic!("{e}"),
+            },
+        )
     });
 }
 

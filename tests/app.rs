@@ -158,3 +158,46 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     harness.run_steps(3);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }
+
+#[test]
+fn the_trials_view_judges_the_edited_ship_beside_the_file_values() {
+    use quadrant::app::run_identity::RunIdentity;
+    use quadrant::trials::Criterion;
+    let mut harness = harness("zigzag:20/20", View::Trials);
+    harness.run_steps(2);
+    harness.state_mut().wait_for_trials();
+    harness.run_steps(2);
+    let td = |app: &QuadrantApp, identity| {
+        let report = app.trials().report(identity).unwrap();
+        let verdict = report.verdict(Criterion::TacticalDiameter).unwrap();
+        (
+            verdict.value.unwrap(),
+            report.spiral.loop_width_rad.to_degrees(),
+        )
+    };
+    let (file_td, file_loop) = td(harness.state(), RunIdentity::FileValues);
+    assert!((file_td - 4.1112).abs() < 2e-3, "{file_td}");
+    assert_eq!(file_loop, 0.0);
+    assert_eq!(
+        td(harness.state(), RunIdentity::Edited),
+        (file_td, file_loop)
+    );
+    // The hull-lifting moment's sway term e to 0 through its slider: the edited tanker
+    // turns tighter and becomes course-unstable; the file values' verdicts stay.
+    harness
+        .get_by_role_and_label(Role::Slider, "e")
+        .set_value_accesskit(0.0);
+    harness.run_steps(2);
+    harness.state_mut().wait_for_trials();
+    harness.run_steps(2);
+    let (edited_td, edited_loop) = td(harness.state(), RunIdentity::Edited);
+    assert!((edited_td - 3.13).abs() < 0.01, "{edited_td}");
+    assert!((edited_loop - 1.80).abs() < 0.02, "{edited_loop}");
+    assert_eq!(
+        td(harness.state(), RunIdentity::FileValues),
+        (file_td, file_loop)
+    );
+    // The table shows both columns' verdicts.
+    assert!(harness.query_all_by_label("pass").count() >= 14);
+    assert_eq!(harness.state_mut().current_figures().len(), 1);
+}

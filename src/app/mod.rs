@@ -11,6 +11,7 @@ pub mod run_identity;
 mod screenshot;
 pub mod session;
 mod status_bar;
+mod trials_worker;
 mod ui;
 pub mod views;
 mod worker;

@@ -16,7 +16,7 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{SensitivityView, View, ViewContext, Views};
+use super::views::{SensitivityView, TrialsView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -162,6 +162,16 @@ impl QuadrantApp {
         &self.views.sensitivity
     }
 
+    /// The trials view (its verdicts, edited and file values).
+    pub fn trials(&self) -> &TrialsView {
+        &self.views.trials
+    }
+
+    /// Blocks until the trials under way have finished, and takes them in (tests).
+    pub fn wait_for_trials(&mut self) {
+        self.views.trials.wait();
+    }
+
     /// Shows the coefficient `key` in the panel: its group opened, the row marked and
     /// scrolled into view.
     pub fn select_coefficient(&mut self, key: String) {
@@ -288,7 +298,9 @@ impl eframe::App for QuadrantApp {
             .frame(central)
             .show(ui, |ui| self.central_panel(ui));
         if let Some(shot) = &mut self.screenshot {
-            let busy = self.session.is_busy() || self.views.sensitivity.is_running();
+            let busy = self.session.is_busy()
+                || self.views.sensitivity.is_running()
+                || self.views.trials.is_busy();
             shot.take_when_ready(&ctx, busy);
         }
         self.status_bar.ui_finished(started);

@@ -1,6 +1,6 @@
 //! The app's views, one struct and file each (as egui's demo app arranges its demos):
 //! the plots of runs and of the ship's forces, the characteristics table and the
-//! sensitivity explorer. Each implements [`AppView`]; [`Views`] holds one of each.
+//! sensitivity explorer and the standard trials. Each implements [`AppView`]; [`Views`] holds one of each.
 
 mod characteristics;
 mod cross_flow;
@@ -10,6 +10,7 @@ mod propulsion;
 pub mod sensitivity;
 mod time;
 mod trajectory;
+mod trials;
 
 use std::sync::Arc;
 
@@ -26,6 +27,7 @@ pub use propulsion::PropulsionView;
 pub use sensitivity::SensitivityView;
 pub use time::TimeView;
 pub use trajectory::TrajectoryView;
+pub use trials::TrialsView;
 
 /// Which view is shown (the tabs, and `quadrant gui --view`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -37,10 +39,11 @@ pub enum View {
     Propulsion,
     Characteristics,
     Sensitivity,
+    Trials,
 }
 
 impl View {
-    pub const ALL: [View; 7] = [
+    pub const ALL: [View; 8] = [
         View::Trajectory,
         View::Time,
         View::Forces,
@@ -48,6 +51,7 @@ impl View {
         View::Propulsion,
         View::Characteristics,
         View::Sensitivity,
+        View::Trials,
     ];
 
     /// The name the command line uses (`--view`).
@@ -60,6 +64,7 @@ impl View {
             View::Propulsion => "propulsion",
             View::Characteristics => "characteristics",
             View::Sensitivity => "sensitivity",
+            View::Trials => "trials",
         }
     }
 }
@@ -67,7 +72,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, forces, crossflow, propulsion, characteristics, sensitivity"
+    "unknown view `{0}`; valid: trajectory, time, forces, crossflow, propulsion, characteristics, sensitivity, trials"
 )]
 pub struct UnknownView(pub String);
 
@@ -125,6 +130,7 @@ pub struct Views {
     pub propulsion: PropulsionView,
     pub characteristics: CharacteristicsView,
     pub sensitivity: SensitivityView,
+    pub trials: TrialsView,
 }
 
 impl Views {
@@ -137,6 +143,7 @@ impl Views {
             View::Propulsion => &self.propulsion,
             View::Characteristics => &self.characteristics,
             View::Sensitivity => &self.sensitivity,
+            View::Trials => &self.trials,
         }
     }
 
@@ -149,6 +156,7 @@ impl Views {
             View::Propulsion => &mut self.propulsion,
             View::Characteristics => &mut self.characteristics,
             View::Sensitivity => &mut self.sensitivity,
+            View::Trials => &mut self.trials,
         }
     }
 }
@@ -181,7 +189,8 @@ mod tests {
                 "Cross flow",
                 "Propeller and rudder",
                 "Characteristics",
-                "Sensitivity"
+                "Sensitivity",
+                "Trials"
             ]
         );
         assert!(!views.get(View::Characteristics).has_plot());
