@@ -79,7 +79,8 @@ fn crashbacks_agree_with_the_fine_fixed_step_reference() {
             Characteristics::of(&simulate(&ship, &setup).unwrap()).values()
         };
         let (adaptive, reference) = (columns(Integrator::default()), columns(REFERENCE));
-        assert_eq!(adaptive.len(), 5);
+        // Five stopping figures and the two reaches in ship lengths.
+        assert_eq!(adaptive.len(), 7);
         for ((name, a), (_, r)) in adaptive.into_iter().zip(reference) {
             let (a, r) = (a.unwrap(), r.unwrap());
             eprintln!("{spec} {name}: {a} vs {r} ({:.2e})", relative(a, r));
