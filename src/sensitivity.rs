@@ -408,7 +408,7 @@ mod tests {
             condition: Condition::Csrs,
             maneuver: Maneuver::Orders(crate::maneuver::OrderSchedule {
                 origin: "test".into(),
-                duration_s: 100.0,
+                duration_s: Some(100.0),
                 orders: Vec::new(),
             }),
             characteristic: "head reach".into(),

@@ -158,3 +158,25 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     harness.run_steps(3);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }
+
+#[test]
+fn a_duration_beyond_the_history_is_refused_in_the_app() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let app = harness.state_mut();
+    app.session.duration_s = Some(1e9);
+    app.session.resimulate_all();
+    app.session.wait();
+    let problem = app.session.problem.clone().unwrap_or_default();
+    assert!(
+        problem.contains("exceeds the longest run Quadrant records, 100000 s"),
+        "{problem}"
+    );
+    assert!(app.session.current.is_none());
+    // Within the limit the run ends at the duration given.
+    app.session.duration_s = Some(300.0);
+    app.session.resimulate_all();
+    app.session.wait();
+    assert_eq!(app.session.problem, None);
+    let end = app.session.current.as_ref().unwrap().history.duration_s();
+    assert!((end - 300.0).abs() < 1e-9, "{end}");
+}

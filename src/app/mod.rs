@@ -32,8 +32,12 @@ use views::View;
 pub enum GuiError {
     #[error(transparent)]
     Session(#[from] SessionError),
-    #[error("cannot open the window: {0}")]
+    #[error("cannot open the window: {}", without_source_location(&.0.to_string()))]
     Window(#[from] eframe::Error),
+    #[error(
+        "no display found (neither WAYLAND_DISPLAY nor DISPLAY is set); the command line works without one: quadrant --help, quadrant validate"
+    )]
+    NoDisplay,
     #[error(transparent)]
     Screenshot(#[from] ScreenshotError),
 }
@@ -79,8 +83,43 @@ pub fn renderer_options() -> eframe::egui_wgpu::RendererOptions {
     }
 }
 
+/// winit's OS errors read "os error at /path/to/winit/src/file.rs:123: message": the
+/// message without the source file, which means nothing to a user.
+fn without_source_location(message: &str) -> String {
+    let Some((before, rest)) = message.split_once(" at ") else {
+        return message.to_owned();
+    };
+    match rest.split_once(".rs:") {
+        Some((_, after)) => {
+            let after = after.trim_start_matches(|c: char| c.is_ascii_digit() || c == ':');
+            format!("{before}: {}", after.trim_start())
+        }
+        None => message.to_owned(),
+    }
+}
+
+/// On Linux and the BSDs a window needs a Wayland or X11 server; without either winit
+/// fails with an error that names its own source file.
+fn display_available() -> bool {
+    if cfg!(all(
+        unix,
+        not(target_os = "macos"),
+        not(target_os = "ios"),
+        not(target_os = "android")
+    )) {
+        ["WAYLAND_DISPLAY", "DISPLAY"]
+            .iter()
+            .any(|name| std::env::var_os(name).is_some_and(|v| !v.is_empty()))
+    } else {
+        true
+    }
+}
+
 /// Opens the window and runs until it closes.
 pub fn run(options: GuiOptions) -> Result<(), GuiError> {
+    if !display_available() {
+        return Err(GuiError::NoDisplay);
+    }
     let native = native_options();
     let app = QuadrantApp::from_options(&options)?;
     let screenshot_error = app.screenshot_error();
@@ -97,5 +136,18 @@ pub fn run(options: GuiOptions) -> Result<(), GuiError> {
     match failed {
         Some(e) => Err(e.into()),
         None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn window_errors_lose_the_source_location() {
+        let message = "winit EventLoopError: os error at /home/u/.cargo/registry/src/winit-0.30.12/src/platform_impl/linux/mod.rs:774: neither WAYLAND_DISPLAY nor DISPLAY is set";
+        assert_eq!(
+            super::without_source_location(message),
+            "winit EventLoopError: os error: neither WAYLAND_DISPLAY nor DISPLAY is set"
+        );
+        assert_eq!(super::without_source_location("no adapter"), "no adapter");
     }
 }

@@ -163,6 +163,9 @@ pub struct Session {
     pub condition: Condition,
     pub speed_kn: f64,
     pub editor: ManeuverEditor,
+    /// A fixed duration; None lets the maneuver end where its characteristics are
+    /// complete (an orders file's own duration_s, if it has one).
+    pub duration_s: Option<f64>,
     pub current: Option<Arc<ManeuverRun>>,
     pub ghost: Option<Arc<ManeuverRun>>,
     /// Why the last edit could not be simulated, if it could not.
@@ -190,6 +193,7 @@ impl Session {
             editor: maneuver
                 .map(ManeuverEditor::from_maneuver)
                 .unwrap_or_default(),
+            duration_s: None,
             current: None,
             ghost: None,
             problem: None,
@@ -232,6 +236,7 @@ impl Session {
     fn setup(&self, ship: &Ship) -> Result<RunSetup, EditorError> {
         let mut setup = RunSetup::new(ship, self.condition, self.editor.maneuver()?);
         setup.approach_speed_m_s = knots_to_m_s(self.speed_kn);
+        setup.duration_s = self.duration_s;
         Ok(setup)
     }
 

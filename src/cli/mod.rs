@@ -101,6 +101,20 @@ fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
     })
 }
 
+/// `--duration`, refused above the longest run the history holds.
+fn check_duration(duration_s: Option<f64>) -> Result<Option<f64>, String> {
+    use quadrant::maneuver::MAX_RUN_DURATION_S;
+    match duration_s {
+        Some(d) if d > MAX_RUN_DURATION_S => Err(format!(
+            "--duration {d} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
+        )),
+        Some(d) if !(d > 0.0 && d.is_finite()) => Err(format!(
+            "--duration {d}: give a positive number of seconds up to {MAX_RUN_DURATION_S}"
+        )),
+        _ => Ok(duration_s),
+    }
+}
+
 fn parse_speed(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(v) if v.is_finite() && (0.0..=60.0).contains(&v) => Ok(v),

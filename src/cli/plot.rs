@@ -53,7 +53,7 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
     for arg in &args.maneuver {
         let mut setup = RunSetup::new(&ship, condition, arg.maneuver.clone());
         setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
-        setup.duration_s = args.duration;
+        setup.duration_s = super::check_duration(args.duration)?;
         let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", arg.spec))?;
         runs.push(run);
     }

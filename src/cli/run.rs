@@ -47,7 +47,7 @@ pub fn run(args: RunArgs) -> Result<String, String> {
     let ship = args.ship.load()?;
     let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
     setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
-    setup.duration_s = args.duration;
+    setup.duration_s = super::check_duration(args.duration)?;
     let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
     if let Some(path) = &args.csv {
         let bytes =

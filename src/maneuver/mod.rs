@@ -29,6 +29,12 @@ pub enum ManeuverError {
     Invalid(String),
 }
 
+/// The longest run Quadrant records, in seconds (about 28 hours). The history keeps a
+/// sample at least every 4 s, and a run of 10^7 s peaked at 1.26 GB, so this bounds a
+/// run's history to about 13 MB; a longer `duration_s` is refused instead of growing
+/// without bound.
+pub const MAX_RUN_DURATION_S: f64 = 100_000.0;
+
 /// Everything a run needs besides the ship.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSetup {
@@ -96,6 +102,13 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
     {
         return Err(ManeuverError::Invalid(format!(
             "the duration must be a positive number of seconds, not {duration}"
+        )));
+    }
+    if let Some(duration) = setup.duration_s
+        && duration > MAX_RUN_DURATION_S
+    {
+        return Err(ManeuverError::Invalid(format!(
+            "the duration {duration} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
         )));
     }
     let max_helm = setup.maneuver.max_helm_rad();

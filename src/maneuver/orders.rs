@@ -16,7 +16,7 @@ use std::path::Path;
 
 use serde::Deserialize;
 
-use super::ManeuverError;
+use super::{MAX_RUN_DURATION_S, ManeuverError};
 use crate::condition::{Condition, EngineControl};
 use crate::simulation::Simulator;
 use crate::toml_source::{LocatedError, Segment, line_of_path, parse_toml};
@@ -25,7 +25,7 @@ use crate::units::rpm_to_rps;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ScheduleFile {
-    duration_s: f64,
+    duration_s: Option<f64>,
     #[serde(default)]
     order: Vec<OrderFile>,
 }
@@ -59,7 +59,8 @@ pub struct Order {
 #[derive(Debug, Clone, PartialEq)]
 pub struct OrderSchedule {
     pub origin: String,
-    pub duration_s: f64,
+    /// The file's duration: the default when the run is given none.
+    pub duration_s: Option<f64>,
     pub orders: Vec<Order>,
 }
 
@@ -99,15 +100,23 @@ impl OrderSchedule {
                 field: dotted,
             }
         };
-        if !(file.duration_s > 0.0 && file.duration_s.is_finite()) {
-            return Err(fail(
-                None,
-                "duration_s",
-                format!(
-                    "must be a positive number of seconds, got {}",
-                    file.duration_s
-                ),
-            ));
+        if let Some(duration_s) = file.duration_s {
+            if !(duration_s > 0.0 && duration_s.is_finite()) {
+                return Err(fail(
+                    None,
+                    "duration_s",
+                    format!("must be a positive number of seconds, got {duration_s}"),
+                ));
+            }
+            if duration_s > MAX_RUN_DURATION_S {
+                return Err(fail(
+                    None,
+                    "duration_s",
+                    format!(
+                        "{duration_s} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
+                    ),
+                ));
+            }
         }
         let mut orders = Vec::with_capacity(file.order.len());
         let mut previous_time = 0.0;
@@ -245,7 +254,12 @@ pub fn run(
     duration_s: Option<f64>,
 ) -> Result<(), ManeuverError> {
     schedule.check_condition(condition)?;
-    let end = duration_s.unwrap_or(schedule.duration_s);
+    let end = duration_s.or(schedule.duration_s).ok_or_else(|| {
+        ManeuverError::Invalid(format!(
+            "{} gives no duration_s: add one to the file, or give the run a duration (--duration, or the app's Duration field)",
+            schedule.origin
+        ))
+    })?;
     for order in schedule.orders.iter().filter(|o| o.time_s <= end) {
         simulator.advance(order.time_s, None)?;
         if let Some(helm) = order.helm_rad {
@@ -289,6 +303,12 @@ mod tests {
         );
         assert_eq!(schedule.orders[1].line, Some(6));
         assert!((schedule.max_helm_rad() - 35f64.to_radians()).abs() < 1e-12);
+        assert_eq!(schedule.duration_s, Some(300.0));
+        // Without duration_s the file still loads: the run's duration then decides.
+        let without = OrderSchedule::parse(&GOOD.replace("duration_s = 300.0\n", ""), "o.toml")
+            .map(|s| s.duration_s)
+            .map_err(|e| e.to_string());
+        assert_eq!(without, Ok(None));
     }
 
     #[test]
@@ -320,6 +340,11 @@ mod tests {
                 "duration_s",
             ),
             (GOOD.replace("helm_deg = -35.0", "speed = 3.0"), 8, "speed"),
+            (
+                GOOD.replace("duration_s = 300.0", "duration_s = 1e9"),
+                1,
+                "exceeds the longest run Quadrant records, 100000 s",
+            ),
         ];
         for (text, line, field) in cases {
             let message = OrderSchedule::parse(&text, "o.toml")

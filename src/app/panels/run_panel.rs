@@ -7,7 +7,7 @@ use eframe::egui;
 
 use crate::app::session::{ManeuverEditor, ManeuverKind, Session};
 use crate::condition::Condition;
-use crate::maneuver::OrderSchedule;
+use crate::maneuver::{MAX_RUN_DURATION_S, OrderSchedule};
 
 #[derive(Default)]
 pub struct RunPanel;
@@ -24,7 +24,12 @@ fn angle(ui: &mut egui::Ui, value: &mut f64, range: RangeInclusive<f64>) {
 impl RunPanel {
     /// Returns why an orders file could not be loaded, if it could not.
     pub fn ui(&mut self, ui: &mut egui::Ui, session: &mut Session) -> Option<String> {
-        let before = (session.condition, session.speed_kn, session.editor.clone());
+        let before = (
+            session.condition,
+            session.speed_kn,
+            session.duration_s,
+            session.editor.clone(),
+        );
         let mut message = None;
         egui::Grid::new("run").num_columns(2).show(ui, |ui| {
             let condition_label = ui.label("Condition");
@@ -48,12 +53,49 @@ impl RunPanel {
             );
             ui.end_row();
             message = maneuver_rows(ui, &mut session.editor);
+            duration_row(ui, &mut session.duration_s);
         });
-        if (session.condition, session.speed_kn, session.editor.clone()) != before {
+        let after = (
+            session.condition,
+            session.speed_kn,
+            session.duration_s,
+            session.editor.clone(),
+        );
+        if after != before {
             session.resimulate_all();
         }
         message
     }
+}
+
+/// A fixed duration, or none (the maneuver ends where its characteristics are
+/// complete). The field stops at the longest run the history holds.
+fn duration_row(ui: &mut egui::Ui, duration_s: &mut Option<f64>) {
+    ui.label("Duration");
+    ui.horizontal(|ui| {
+        let mut fixed = duration_s.is_some();
+        if ui
+            .checkbox(&mut fixed, "fixed")
+            .on_hover_text(
+                "Without a fixed duration the run ends where its characteristics are complete",
+            )
+            .changed()
+        {
+            *duration_s = fixed.then_some(600.0);
+        }
+        if let Some(value) = duration_s {
+            ui.add(
+                egui::DragValue::new(value)
+                    .range(1.0..=MAX_RUN_DURATION_S)
+                    .speed(10.0)
+                    .suffix(" s"),
+            )
+            .on_hover_text(format!(
+                "Up to {MAX_RUN_DURATION_S} s, the longest run Quadrant records"
+            ));
+        }
+    });
+    ui.end_row();
 }
 
 /// The maneuver's kind and its settings, as rows of the grid.

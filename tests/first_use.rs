@@ -1,0 +1,168 @@
+//! What a first-time user trips over (issue 16): the headless start, unbounded runs,
+//! orders files without a duration, error messages naming hidden files, CSV sampling.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
+use std::path::Path;
+
+use assert_cmd::Command;
+
+fn quadrant_in(dir: &Path) -> Command {
+    let mut command = Command::cargo_bin("quadrant").unwrap();
+    command.current_dir(dir);
+    command
+}
+
+/// Runs in `dir` and returns (status code, stdout, stderr).
+fn output_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
+    let out = quadrant_in(dir).args(args).output().unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn output(args: &[&str]) -> (i32, String, String) {
+    output_in(Path::new(env!("CARGO_MANIFEST_DIR")), args)
+}
+
+/// Fails unless the command failed with exactly one line on stderr containing `needle`.
+fn one_line_error(args: &[&str], dir: Option<&Path>, needle: &str) -> String {
+    let (code, stdout, stderr) = match dir {
+        Some(dir) => output_in(dir, args),
+        None => output(args),
+    };
+    assert_ne!(code, 0, "{args:?} succeeded: {stdout}");
+    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+    assert!(stderr.starts_with("error: "), "{stderr}");
+    assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+#[cfg(feature = "app")]
+#[test]
+fn without_a_display_the_app_says_so_in_one_line() {
+    for args in [&["gui"][..], &[][..]] {
+        let out = Command::cargo_bin("quadrant")
+            .unwrap()
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(args)
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "{args:?}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(
+            stderr.starts_with("error: no display found"),
+            "{args:?}: {stderr}"
+        );
+        assert!(stderr.contains("quadrant validate"), "{stderr}");
+        assert!(!stderr.contains(".rs"), "{stderr}");
+        assert!(!stderr.contains("cargo"), "{stderr}");
+    }
+}
+
+#[cfg(feature = "plot")]
+#[test]
+fn a_failed_write_names_only_the_file_asked_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let stderr = one_line_error(
+        &["plot", "--figure", "fig5", "--png", "missing-dir/x.png"],
+        Some(dir.path()),
+        "missing-dir/x.png",
+    );
+    assert!(!stderr.contains(".tmp"), "{stderr}");
+    assert_eq!(stderr.matches("x.png").count(), 1, "{stderr}");
+    assert!(!dir.path().join("missing-dir").exists());
+}
+
+#[test]
+fn an_orders_file_may_leave_the_duration_to_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let orders = dir.path().join("turn.toml");
+    std::fs::write(&orders, "[[order]]\ntime_s = 0.0\nhelm_deg = -35.0\n").unwrap();
+    let spec = format!("orders:{}", orders.display());
+    let args = ["run", "--condition", "cprm", "--maneuver", &spec];
+    // With --duration the file needs no duration_s: the run ends there.
+    let mut with = args.to_vec();
+    with.extend(["--duration", "120", "--json"]);
+    let (code, stdout, stderr) = output(&with);
+    assert_eq!(code, 0, "{stderr}");
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(json["t_s"].as_f64(), Some(120.0));
+    // Without either, one line that names the file and both ways out.
+    let stderr = one_line_error(&args, None, "gives no duration_s");
+    assert!(stderr.contains("turn.toml"), "{stderr}");
+    assert!(stderr.contains("--duration"), "{stderr}");
+    // A file's duration is the default, and --duration overrides it.
+    std::fs::write(
+        &orders,
+        "duration_s = 60.0\n[[order]]\ntime_s = 0.0\nhelm_deg = -35.0\n",
+    )
+    .unwrap();
+    let mut json_args = args.to_vec();
+    json_args.push("--json");
+    let (code, stdout, _) = output(&json_args);
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(json["t_s"].as_f64(), Some(60.0));
+}
+
+#[test]
+fn a_duration_the_history_cannot_hold_is_refused() {
+    let limit = "exceeds the longest run Quadrant records, 100000 s";
+    let stderr = one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--duration",
+            "1e9",
+        ],
+        None,
+        limit,
+    );
+    assert!(stderr.contains("--duration 1000000000 s"), "{stderr}");
+    #[cfg(feature = "plot")]
+    one_line_error(
+        &[
+            "plot",
+            "--figure",
+            "trajectory",
+            "--maneuver",
+            "turning:-35",
+            "--duration",
+            "1e9",
+            "--png",
+            "never.png",
+        ],
+        None,
+        limit,
+    );
+    // The same in an orders file, by file, line and field.
+    let dir = tempfile::tempdir().unwrap();
+    let orders = dir.path().join("long.toml");
+    std::fs::write(
+        &orders,
+        "# a long one\nduration_s = 1e9\n[[order]]\ntime_s = 0.0\nhelm_deg = -35.0\n",
+    )
+    .unwrap();
+    let spec = format!("orders:{}", orders.display());
+    let stderr = one_line_error(
+        &["run", "--condition", "cprm", "--maneuver", &spec],
+        None,
+        limit,
+    );
+    assert!(stderr.contains("long.toml:2:"), "{stderr}");
+    assert!(stderr.contains("duration_s"), "{stderr}");
+}
