@@ -180,3 +180,38 @@ fn a_duration_beyond_the_history_is_refused_in_the_app() {
     let end = app.session.current.as_ref().unwrap().history.duration_s();
     assert!((end - 300.0).abs() < 1e-9, "{end}");
 }
+
+#[test]
+fn the_export_menu_samples_the_csv_at_a_fixed_interval() {
+    let mut harness = harness("zigzag:10/10", View::Time);
+    let dir = tempfile::tempdir().unwrap();
+    let steps = dir.path().join("steps.csv");
+    let sampled = dir.path().join("sampled.csv");
+    harness.state().export_history_csv(&steps).unwrap();
+    // Switch the field on in the Export menu: rows 1 s apart, plus the events.
+    harness.get_by_label("Export").click();
+    harness.run();
+    harness.get_by_label("CSV rows every").click();
+    harness.run();
+    harness.state().export_history_csv(&sampled).unwrap();
+    let times = |path: &std::path::Path| -> Vec<f64> {
+        csv::Reader::from_path(path)
+            .unwrap()
+            .records()
+            .map(|r| r.unwrap()[0].parse().unwrap())
+            .collect()
+    };
+    let (steps, sampled) = (times(&steps), times(&sampled));
+    let end_s = *steps.last().unwrap();
+    assert_eq!(sampled.last(), Some(&end_s));
+    let whole: Vec<f64> = sampled
+        .iter()
+        .copied()
+        .filter(|t| t.fract() == 0.0)
+        .collect();
+    assert_eq!(whole.len(), end_s.floor() as usize + 1);
+    assert!(whole.iter().enumerate().all(|(k, &t)| t == k as f64));
+    // The 8 events of Table 4's run: four helm reversals (the last is the end) and the
+    // four checks.
+    assert_eq!(sampled.len() - whole.len(), 8, "{sampled:?}");
+}

@@ -166,3 +166,103 @@ fn a_duration_the_history_cannot_hold_is_refused() {
     assert!(stderr.contains("long.toml:2:"), "{stderr}");
     assert!(stderr.contains("duration_s"), "{stderr}");
 }
+
+/// The CSV's rows as (header, numbers); an empty cell is NaN.
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    let header = reader.headers().unwrap().iter().map(String::from).collect();
+    let rows = reader
+        .records()
+        .map(|r| {
+            r.unwrap()
+                .iter()
+                .map(|cell| cell.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn csv_rows_can_be_sampled_at_a_fixed_interval() {
+    let dir = tempfile::tempdir().unwrap();
+    let [steps, grid, with_events] =
+        ["steps.csv", "grid.csv", "events.csv"].map(|n| dir.path().join(n));
+    let zigzag = [
+        "run",
+        "--condition",
+        "csrs",
+        "--maneuver",
+        "zigzag:10/10",
+        "--csv",
+    ];
+    let run = |path: &Path, extra: &[&str]| {
+        let mut args = zigzag.to_vec();
+        args.push(path.to_str().unwrap());
+        args.extend(extra);
+        let (code, _, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        read_csv(path)
+    };
+    let (header, step_rows) = run(&steps, &[]);
+    let end_s = step_rows.last().unwrap()[0];
+    let (grid_header, grid_rows) = run(&grid, &["--sample-s", "1", "--no-events"]);
+    assert_eq!(grid_header, header);
+    // Rows exactly 1 s apart, from 0 to the last whole second of the run.
+    assert_eq!(grid_rows.len(), end_s.floor() as usize + 1, "end {end_s} s");
+    for (k, row) in grid_rows.iter().enumerate() {
+        assert_eq!(row[0], k as f64);
+    }
+    assert_ne!(grid_rows.len(), step_rows.len());
+    // The values at those instants are the history's interpolant.
+    let ship = quadrant::ship::io::bundled_tanker().unwrap();
+    let ship = quadrant::model::ship::Ship::from_file(&ship);
+    let setup = quadrant::maneuver::RunSetup::new(
+        &ship,
+        quadrant::condition::Condition::Csrs,
+        quadrant::maneuver::Maneuver::parse("zigzag:10/10").unwrap(),
+    );
+    let history = quadrant::maneuver::simulate(&ship, &setup).unwrap().history;
+    use quadrant::simulation::history::Component;
+    for t in [37.0, 150.0, 421.0] {
+        let row = &grid_rows[t as usize];
+        let psi_deg = history.value_at(Component::Psi, t).unwrap().to_degrees();
+        let x0_m = history.value_at(Component::X0, t).unwrap();
+        assert!(
+            (row[3] - psi_deg).abs() < 1e-9,
+            "psi at {t} s: {} against {psi_deg}",
+            row[3]
+        );
+        assert!(
+            (row[1] - x0_m).abs() < 1e-9 * x0_m.abs().max(1.0),
+            "x0 at {t} s"
+        );
+    }
+    // By default the events come as their own rows: the helm reversals at psi = +-10 deg.
+    let (_, event_rows) = run(&with_events, &["--sample-s", "1"]);
+    let off_grid: Vec<&Vec<f64>> = event_rows.iter().filter(|r| r[0].fract() != 0.0).collect();
+    assert_eq!(event_rows.len(), grid_rows.len() + off_grid.len());
+    let reversals: Vec<f64> = off_grid
+        .iter()
+        .filter(|r| (r[3].abs() - 10.0).abs() < 1e-6)
+        .map(|r| r[0])
+        .collect();
+    // Table 4's run ends at the fourth reversal; between them, the four checks, where
+    // the rudder reaches its ordered 10 deg (column 8 is delta_deg).
+    assert_eq!(reversals.len(), 4, "{reversals:?}");
+    assert_eq!(reversals.last(), Some(&end_s));
+    let checks = off_grid
+        .iter()
+        .filter(|r| (r[8].abs() - 10.0).abs() < 1e-9 && (r[3].abs() - 10.0).abs() > 1e-3)
+        .count();
+    assert_eq!(checks, 4);
+    assert_eq!(off_grid.len(), reversals.len() + checks);
+    // Too short an interval, or too many rows, is one line naming the flag.
+    let mut args = zigzag.to_vec();
+    args.extend([with_events.to_str().unwrap(), "--sample-s", "0.001"]);
+    one_line_error(
+        &args,
+        None,
+        "--sample-s: the sample interval must be a number of seconds from 0.01",
+    );
+}

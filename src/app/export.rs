@@ -10,10 +10,12 @@ use thiserror::Error;
 use crate::atomic_write::write_atomically;
 use crate::history_csv;
 use crate::maneuver::ManeuverRun;
+use crate::model::ship::Ship;
 use crate::plot::export::write_figures;
 use crate::plot::figure::Figure;
 use crate::ship::file::ShipFile;
 use crate::ship::io::{ShipFileError, save_ship_file};
+use crate::simulation::resample::{ResampleError, resample, sample_times};
 
 /// PNG export resolutions offered in the app.
 pub const PNG_SIZES: [(u32, u32); 4] = [(1200, 800), (1920, 1080), (2400, 1600), (3000, 2000)];
@@ -40,6 +42,10 @@ pub enum ExportError {
     },
     #[error(transparent)]
     Ship(#[from] ShipFileError),
+    #[error("the CSV's sampling: {0}")]
+    Sampling(#[from] ResampleError),
+    #[error("there is no finished run to export")]
+    NoRun,
 }
 
 /// Writes `figures` side by side as one image of `size` pixels.
@@ -56,8 +62,23 @@ pub fn figures(
     Ok(write_figures(figures, size, png, svg)?)
 }
 
-pub fn history_csv(run: &ManeuverRun, path: &Path) -> Result<(), ExportError> {
-    let bytes = history_csv::to_csv(&run.history)?;
+/// The run's history as CSV: the integrator's samples, or with `sample_s` rows that
+/// far apart plus the events (see [`crate::simulation::resample`]). `ship` is the
+/// run's ship, whose forces are evaluated at the new instants.
+pub fn history_csv(
+    run: &ManeuverRun,
+    ship: &Ship,
+    sample_s: Option<f64>,
+    path: &Path,
+) -> Result<(), ExportError> {
+    let bytes = match sample_s {
+        Some(interval_s) => {
+            let times = sample_times(&run.history, interval_s, true)?;
+            let sampled = resample(&run.history, ship, run.setup.condition.scale(), &times);
+            history_csv::to_csv(&sampled)?
+        }
+        None => history_csv::to_csv(&run.history)?,
+    };
     write_atomically(path, &bytes).map_err(|source| ExportError::Write {
         path: path.to_owned(),
         source,

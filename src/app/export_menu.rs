@@ -8,17 +8,36 @@ use eframe::egui;
 use super::export::{self, ExportError, ExportFormat, PNG_SIZES};
 use super::session::Session;
 use super::views::AppView;
+use crate::model::ship::Ship;
+use crate::simulation::resample::MIN_INTERVAL_S;
 
 pub struct ExportMenu {
     png_size: (u32, u32),
+    /// The CSV's row interval; None writes the integrator's own samples.
+    pub csv_sample_s: Option<f64>,
 }
 
 impl Default for ExportMenu {
     fn default() -> Self {
         Self {
             png_size: PNG_SIZES[0],
+            csv_sample_s: None,
         }
     }
+}
+
+/// The interval the CSV field starts at when it is switched on.
+const DEFAULT_CSV_SAMPLE_S: f64 = 1.0;
+
+/// Writes the edited run's history as CSV (what the menu does after its dialog).
+pub fn export_history_csv(
+    session: &Session,
+    sample_s: Option<f64>,
+    path: &Path,
+) -> Result<(), ExportError> {
+    let run = session.current.as_ref().ok_or(ExportError::NoRun)?;
+    let ship = Ship::from_file(&session.edited);
+    export::history_csv(run, &ship, sample_s, path)
 }
 
 /// Writes the figures `view` shows (what the menu does after its dialog).
@@ -52,6 +71,31 @@ fn report(result: Result<(), ExportError>, path: &Path) -> String {
 }
 
 impl ExportMenu {
+    /// The CSV's rows: the integrator's samples, or a fixed interval (from 0.01 s)
+    /// plus the events, like `quadrant run --sample-s`.
+    fn csv_sampling(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let mut fixed = self.csv_sample_s.is_some();
+            if ui
+                .checkbox(&mut fixed, "CSV rows every")
+                .on_hover_text(
+                    "Rows this far apart on the run's interpolant, plus the events (helm orders, the rudder reaching its angle, the end); otherwise the integrator's own, uneven steps",
+                )
+                .changed()
+            {
+                self.csv_sample_s = fixed.then_some(DEFAULT_CSV_SAMPLE_S);
+            }
+            if let Some(interval_s) = &mut self.csv_sample_s {
+                ui.add(
+                    egui::DragValue::new(interval_s)
+                        .range(MIN_INTERVAL_S..=600.0)
+                        .speed(0.05)
+                        .suffix(" s"),
+                );
+            }
+        });
+    }
+
     /// The menu's entries for `view` (named `stem` in file names); returns the outcome
     /// of an export.
     pub fn ui(
@@ -81,14 +125,17 @@ impl ExportMenu {
                 message = Some(report(result, &path));
             }
         }
-        let run = session.current.clone();
+        self.csv_sampling(ui);
         if ui
-            .add_enabled(run.is_some(), egui::Button::new("Time history as CSV…"))
+            .add_enabled(
+                session.current.is_some(),
+                egui::Button::new("Time history as CSV…"),
+            )
             .clicked()
-            && let Some(run) = run
             && let Some(path) = save_dialog("CSV", "csv", "history")
         {
-            message = Some(report(export::history_csv(&run, &path), &path));
+            let result = export_history_csv(session, self.csv_sample_s, &path);
+            message = Some(report(result, &path));
         }
         if ui.button("Edited ship as TOML…").clicked()
             && let Some(path) = save_dialog("Ship file", "toml", "ship")

@@ -10,7 +10,7 @@ use eframe::egui_wgpu::RenderState;
 
 use super::GuiOptions;
 use super::export::{ExportError, ExportFormat};
-use super::export_menu::{ExportMenu, export_view};
+use super::export_menu::{ExportMenu, export_history_csv, export_view};
 use super::paint_callbacks::{self, Backdrop};
 use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
@@ -155,6 +155,11 @@ impl QuadrantApp {
             size,
             format,
         )
+    }
+
+    /// Writes the edited run's history as CSV with the Export menu's sampling.
+    pub fn export_history_csv(&self, path: &Path) -> Result<(), ExportError> {
+        export_history_csv(&self.session, self.export_menu.csv_sample_s, path)
     }
 
     /// The sensitivity explorer (its sweep and chart).

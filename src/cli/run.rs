@@ -7,6 +7,7 @@ use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristics;
 use quadrant::history_csv;
 use quadrant::maneuver::{RunSetup, simulate};
+use quadrant::simulation::resample::{resample, sample_times};
 use quadrant::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
 
 #[derive(Debug, clap::Args)]
@@ -26,6 +27,19 @@ pub struct RunArgs {
     /// Write the time history and force breakdown to this CSV file.
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
+    /// Write the CSV's rows every DT seconds (from 0.01) on the history's interpolant,
+    /// plus the events (helm orders, the rudder reaching its angle, engine ramps' ends,
+    /// the end of the run) as their own rows; by default the integrator's own samples.
+    #[arg(
+        long = "sample-s",
+        value_name = "DT",
+        requires = "csv",
+        allow_hyphen_values = true
+    )]
+    sample_s: Option<f64>,
+    /// With --sample-s: only the rows DT apart, without the events.
+    #[arg(long = "no-events", requires = "sample_s")]
+    no_events: bool,
     /// Print the characteristics as one flat JSON object.
     #[arg(long)]
     json: bool,
@@ -50,8 +64,18 @@ pub fn run(args: RunArgs) -> Result<String, String> {
     setup.duration_s = super::check_duration(args.duration)?;
     let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
     if let Some(path) = &args.csv {
+        let sampled;
+        let history = match args.sample_s {
+            Some(interval_s) => {
+                let times = sample_times(&run.history, interval_s, !args.no_events)
+                    .map_err(|e| format!("--sample-s: {e}"))?;
+                sampled = resample(&run.history, &ship, setup.condition.scale(), &times);
+                &sampled
+            }
+            None => &run.history,
+        };
         let bytes =
-            history_csv::to_csv(&run.history).map_err(|e| format!("cannot format the CSV: {e}"))?;
+            history_csv::to_csv(history).map_err(|e| format!("cannot format the CSV: {e}"))?;
         write_atomically(path, &bytes)
             .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
     }

@@ -6,6 +6,7 @@ pub mod controls;
 pub mod dormand_prince;
 pub mod events;
 pub mod history;
+pub mod resample;
 mod rk4;
 
 use thiserror::Error;
