@@ -215,3 +215,28 @@ fn the_export_menu_samples_the_csv_at_a_fixed_interval() {
     // four checks.
     assert_eq!(sampled.len() - whole.len(), 8, "{sampled:?}");
 }
+
+#[test]
+fn ships_from_the_folder_say_when_their_coefficients_are_estimated() {
+    let mut harness = harness("zigzag:20/20", View::Trajectory);
+    harness
+        .get_by_role_and_label(Role::ComboBox, "Ship")
+        .click();
+    harness.run();
+    // ships/container.toml says `estimated = true`; ships/tanker.toml does not.
+    harness.get_by_label("ships/container.toml (estimated)");
+    harness.get_by_label("ships/tanker.toml");
+    assert!(
+        harness
+            .query_by_label("ships/tanker.toml (estimated)")
+            .is_none()
+    );
+    harness
+        .get_by_label("ships/container.toml (estimated)")
+        .click();
+    harness.run();
+    let app = harness.state_mut();
+    app.session.wait();
+    assert!(app.session.file.estimated);
+    assert_eq!(app.session.ship_origin, "ships/container.toml");
+}

@@ -69,7 +69,7 @@ impl QuadrantApp {
             session,
             view: options.view.unwrap_or(View::Trajectory),
             views: Views::default(),
-            ship_panel: ShipPanel,
+            ship_panel: ShipPanel::default(),
             run_panel: RunPanel,
             coefficients: CoefficientPanel::default(),
             export_menu: ExportMenu::default(),

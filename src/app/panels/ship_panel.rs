@@ -1,15 +1,29 @@
 //! The ship: the bundled ships and `ships/*.toml` to pick from, and any ship file
 //! opened or saved through the file dialog.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use eframe::egui;
 
 use crate::app::export;
 use crate::app::session::{BUNDLED_SHIPS, Session};
+use crate::ship::io::load_ship_file;
 
 #[derive(Default)]
-pub struct ShipPanel;
+pub struct ShipPanel {
+    /// The `ships/*.toml` files with their labels, read once, when the list first opens.
+    listed: Option<Vec<(PathBuf, String)>>,
+}
+
+/// A ship file's entry in the list: its path, marked as the bundled container is when
+/// the file says its coefficients are estimated.
+pub fn listed_label(path: &Path) -> String {
+    let text = path.display().to_string();
+    match load_ship_file(path) {
+        Ok(file) if file.estimated => format!("{text} (estimated)"),
+        _ => text,
+    }
+}
 
 /// A ship picked from the list or the dialog.
 enum Choice {
@@ -35,13 +49,19 @@ impl ShipPanel {
                         chosen = Some(Choice::Bundled(name));
                     }
                 }
-                for path in Session::bundled_ship_paths() {
-                    let text = path.display().to_string();
-                    if ui
-                        .selectable_label(session.ship_origin == text, &text)
-                        .clicked()
-                    {
-                        chosen = Some(Choice::File(path));
+                let listed = self.listed.get_or_insert_with(|| {
+                    Session::bundled_ship_paths()
+                        .into_iter()
+                        .map(|path| {
+                            let label = listed_label(&path);
+                            (path, label)
+                        })
+                        .collect()
+                });
+                for (path, label) in listed.iter() {
+                    let selected = session.ship_origin == path.display().to_string();
+                    if ui.selectable_label(selected, label).clicked() {
+                        chosen = Some(Choice::File(path.clone()));
                     }
                 }
             })
