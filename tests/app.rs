@@ -240,3 +240,45 @@ fn ships_from_the_folder_say_when_their_coefficients_are_estimated() {
     assert!(app.session.file.estimated);
     assert_eq!(app.session.ship_origin, "ships/container.toml");
 }
+
+#[test]
+fn the_pointer_readout_names_the_axes_and_the_time_on_the_track() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    // A point of the track: where the edited run is at t = 200 s.
+    let run = harness.state().session.current.clone().unwrap();
+    let sample = run
+        .history
+        .samples
+        .iter()
+        .find(|s| s.time_s >= 200.0)
+        .copied()
+        .unwrap();
+    let data = [sample.state.y0_m, sample.state.x0_m];
+    let at = harness.state().plot_position(0, data).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(2);
+    let readout = harness.get_by_label_contains("y0 (m) = ");
+    let text = readout.value().unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    // Horizontal y0, vertical x0, each within a few metres of the point aimed at (a
+    // pixel of this plot is about 5 m).
+    let value = |line: &str, name: &str| -> f64 {
+        line.strip_prefix(name).unwrap().trim().parse().unwrap()
+    };
+    assert!(
+        (value(lines[0], "y0 (m) =") - data[0]).abs() < 15.0,
+        "{text}"
+    );
+    assert!(
+        (value(lines[1], "x0 (m) =") - data[1]).abs() < 15.0,
+        "{text}"
+    );
+    // The nearest recorded point is the one aimed at, or one beside it (samples are
+    // up to 4 s apart); the ghost's track coincides, so either label may win.
+    let time = lines[2].strip_prefix("t = ").unwrap();
+    let (seconds, on) = time.split_once(" s on ").unwrap();
+    let seconds: f64 = seconds.parse().unwrap();
+    assert!((seconds - sample.time_s).abs() <= 4.5, "{text}");
+    assert!(["turning -35 deg", "file values"].contains(&on), "{text}");
+}

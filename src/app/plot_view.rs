@@ -8,7 +8,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::plot_texture::{PlotTexture, Quality};
-use crate::plot::figure::Figure;
+use crate::plot::figure::{Figure, Panel};
 use crate::plot::layout::{Layout, PanelLayout, layout_row_scaled, layout_scaled};
 use crate::plot::tessellate::tessellate;
 
@@ -141,21 +141,19 @@ impl PlotView {
             }
         }
         if let Some(pointer) = response.hover_pos()
-            && let Some((_, panel)) = self.panel_at(to_px(pointer))
+            && let Some((index, layout)) = self.panel_at(to_px(pointer))
+            && let Some(panel) = figures.iter().flat_map(|f| &f.panels).nth(index)
         {
-            let [x, y] = panel.to_data(to_px(pointer));
-            let text = format!("x = {}\ny = {}", readout(x), readout(y));
-            let painter = ui.painter();
-            let galley =
-                painter.layout_no_wrap(text, egui::FontId::monospace(12.0), egui::Color32::BLACK);
-            let at = pointer + egui::vec2(14.0, 10.0);
-            let frame = egui::Rect::from_min_size(at, galley.size()).expand(4.0);
-            painter.rect_filled(
-                frame,
-                3.0,
-                egui::Color32::from_rgba_unmultiplied(255, 255, 240, 230),
-            );
-            painter.galley(at, galley, egui::Color32::BLACK);
+            let text = readout_text(panel, &layout, to_px(pointer), scale);
+            egui::Area::new(response.id.with("readout"))
+                .order(egui::Order::Tooltip)
+                .fixed_pos(pointer + egui::vec2(14.0, 10.0))
+                .interactable(false)
+                .show(ui.ctx(), |ui| {
+                    egui::Frame::popup(ui.style()).show(ui, |ui| {
+                        ui.label(egui::RichText::new(text).monospace().size(12.0));
+                    });
+                });
         }
         let pointer = response
             .interact_pointer_pos()
@@ -206,6 +204,30 @@ impl PlotView {
             self.zoom_revision += 1;
         }
     }
+}
+
+/// How near the pointer a track point must be, in points, for its time to show.
+const NEAREST_POINT_PT: f64 = 40.0;
+
+/// The data under the pointer, named as the panel's axes name it (each with its
+/// unit), and the run's time at the nearest point of a track.
+fn readout_text(panel: &Panel, layout: &PanelLayout, pointer_px: [f64; 2], scale: f64) -> String {
+    let [x, y] = layout.to_data(pointer_px);
+    let mut text = format!(
+        "{} = {}\n{} = {}",
+        panel.x.label,
+        readout(x),
+        panel.y.label,
+        readout(y)
+    );
+    let distance = |point: [f64; 2]| {
+        let [px, py] = layout.to_px(point);
+        (px - pointer_px[0]).hypot(py - pointer_px[1])
+    };
+    if let Some((time_s, label)) = panel.nearest_time(distance, NEAREST_POINT_PT * scale) {
+        text.push_str(&format!("\nt = {time_s:.1} s on {label}"));
+    }
+    text
 }
 
 fn readout(value: f64) -> String {

@@ -162,6 +162,11 @@ impl QuadrantApp {
         export_history_csv(&self.session, self.export_menu.csv_sample_s, path)
     }
 
+    /// Where data point `data` of the current view's plot panel `panel` was last shown.
+    pub fn plot_position(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        self.views.get(self.view).to_screen(panel, data)
+    }
+
     /// The sensitivity explorer (its sweep and chart).
     pub fn sensitivity(&self) -> &SensitivityView {
         &self.views.sensitivity

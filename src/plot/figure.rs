@@ -140,6 +140,10 @@ pub struct Panel {
     /// Horizontal reference lines (e.g. the mean of Fig. 8, zero lines).
     pub reference_lines: Vec<(f64, LineStyle)>,
     pub legend: LegendPosition,
+    /// The run's time at each point of a series that is a run's track: entry i, where
+    /// it is as long as `series[i].points`, belongs to series i. Not drawn; the app's
+    /// pointer readout shows the time at the nearest point.
+    pub series_times_s: Vec<Vec<f64>>,
 }
 
 impl Panel {
@@ -154,7 +158,37 @@ impl Panel {
             arrows: Vec::new(),
             reference_lines: Vec::new(),
             legend: LegendPosition::TopRight,
+            series_times_s: Vec::new(),
         }
+    }
+
+    /// Adds `series` with the run's time at each of its points.
+    pub fn push_timed_series(&mut self, series: Series, times_s: Vec<f64>) {
+        self.series_times_s.resize(self.series.len(), Vec::new());
+        self.series.push(series);
+        self.series_times_s.push(times_s);
+    }
+
+    /// The run's time at the point of a timed series nearest to `at` by `distance`,
+    /// with that series' label, where one lies within `max_distance`.
+    pub fn nearest_time(
+        &self,
+        distance: impl Fn([f64; 2]) -> f64,
+        max_distance: f64,
+    ) -> Option<(f64, &str)> {
+        let mut best: Option<(f64, f64, &str)> = None;
+        for (series, times) in self.series.iter().zip(&self.series_times_s) {
+            if times.len() != series.points.len() {
+                continue;
+            }
+            for (&point, &time_s) in series.points.iter().zip(times) {
+                let d = distance(point);
+                if d <= max_distance && best.is_none_or(|(b, _, _)| d < b) {
+                    best = Some((d, time_s, &series.label));
+                }
+            }
+        }
+        best.map(|(_, time_s, label)| (time_s, label))
     }
 }
 

@@ -104,4 +104,8 @@ impl CachedPlot {
     pub fn fit(&mut self) {
         self.plot.fit();
     }
+
+    pub fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        self.plot.to_screen(panel, data)
+    }
 }

@@ -112,6 +112,12 @@ pub trait AppView {
     }
 
     /// Back to the data's own ranges after panning or zooming.
+    /// Where data point `data` of plot panel `panel` was last shown (for tests that
+    /// point at a curve); None for views without a plot.
+    fn to_screen(&self, _panel: usize, _data: [f64; 2]) -> Option<egui::Pos2> {
+        None
+    }
+
     fn fit(&mut self) {}
 }
 

@@ -35,4 +35,8 @@ impl AppView for TrajectoryView {
     fn fit(&mut self) {
         self.plot.fit();
     }
+
+    fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        self.plot.to_screen(panel, data)
+    }
 }

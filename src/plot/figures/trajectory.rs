@@ -149,7 +149,7 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
     let interval = outline_interval_s(longest);
     for (i, labelled) in runs.iter().enumerate() {
         let history = &labelled.run.history;
-        panel.series.push(Series {
+        let series = Series {
             label: labelled.label.clone(),
             points: history
                 .samples
@@ -157,7 +157,9 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
                 .map(|s| [s.state.y0_m, s.state.x0_m])
                 .collect(),
             style: labelled.style.line(i),
-        });
+        };
+        let times_s = history.samples.iter().map(|s| s.time_s).collect();
+        panel.push_timed_series(series, times_s);
         let (fill, color) = (labelled.style.outline_fill(i), labelled.style.color(i));
         panel
             .shapes
