@@ -282,3 +282,62 @@ fn the_pointer_readout_names_the_axes_and_the_time_on_the_track() {
     assert!((seconds - sample.time_s).abs() <= 4.5, "{text}");
     assert!(["turning -35 deg", "file values"].contains(&on), "{text}");
 }
+
+#[test]
+fn the_characteristics_table_names_symbols_and_copies_as_csv() {
+    let mut harness = harness("zigzag:20/20", View::Characteristics);
+    // The paper's symbols with units, not the JSON keys.
+    for label in [
+        "T_a (s)",
+        "alpha_01 (deg)",
+        "alpha_02 (deg)",
+        "difference %",
+    ] {
+        harness.get_by_label(label);
+    }
+    assert!(harness.query_by_label("alpha_01_deg").is_none());
+    harness.get_by_label("Copy as CSV").click();
+    harness.step();
+    let copied: Vec<String> = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .filter_map(|c| match c {
+            eframe::egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(copied.len(), 1, "{copied:?}");
+    let mut reader = csv::Reader::from_reader(copied[0].as_bytes());
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    let app = harness.state();
+    let run = app.session.current.as_deref().unwrap();
+    let values = Characteristics::of(run).values();
+    assert_eq!(rows.len(), values.len());
+    let paper = quadrant::validate::paper_reference(
+        &app.session.file.name,
+        app.session.speed_kn,
+        app.session.condition,
+        &run.setup.maneuver,
+    )
+    .unwrap();
+    let overshoot = rows.iter().find(|r| &r[0] == "alpha_01_deg").unwrap();
+    assert_eq!(&overshoot[1], "alpha_01 (deg)");
+    let number = |text: &str| text.parse::<f64>().unwrap();
+    let simulated = values
+        .iter()
+        .find(|(c, _)| c.key() == "alpha_01_deg")
+        .and_then(|(_, v)| *v)
+        .unwrap();
+    let printed = paper.iter().find(|(k, _)| k == "alpha_01_deg").unwrap().1;
+    assert_eq!(number(&overshoot[2]), simulated);
+    // Unedited: the file's values are the same, the difference 0 and 0 %.
+    assert_eq!(number(&overshoot[3]), simulated);
+    assert_eq!(number(&overshoot[5]), 0.0);
+    assert_eq!(number(&overshoot[6]), printed);
+    let percent = 100.0 * (simulated - printed) / printed;
+    assert!((number(&overshoot[8]) - percent).abs() < 1e-9);
+    // Table 4's CSRS 20/20 first overshoot is within the validation's 4 %.
+    assert!(percent.abs() < 4.0, "{percent}");
+}

@@ -2,7 +2,7 @@
 //! the plots of runs and of the ship's forces, the characteristics table and the
 //! sensitivity explorer. Each implements [`AppView`]; [`Views`] holds one of each.
 
-mod characteristics;
+pub mod characteristics;
 mod cross_flow;
 mod figures;
 mod forces;
