@@ -341,3 +341,67 @@ fn the_characteristics_table_names_symbols_and_copies_as_csv() {
     // Table 4's CSRS 20/20 first overshoot is within the validation's 4 %.
     assert!(percent.abs() < 4.0, "{percent}");
 }
+
+#[test]
+fn exports_name_the_edited_coefficients() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let app = harness.state_mut();
+    let k_lr = index_of(app, "rudder.k_LR");
+    let value = app.session.coefficients[k_lr].get(&app.session.file);
+    app.session.set_coefficient(k_lr, 2.0 * value);
+    app.session.wait();
+    harness.run();
+    let app = harness.state_mut();
+    let figures = app.current_figures();
+    let labels: Vec<&str> = figures[0].panels[0]
+        .series
+        .iter()
+        .map(|s| s.label.as_str())
+        .collect();
+    assert!(
+        labels.contains(&"turning -35 deg, k_LR 5.3 -> 10.6"),
+        "{labels:?}"
+    );
+    assert!(labels.contains(&"file values"), "{labels:?}");
+    assert_eq!(
+        figures[0].caption,
+        "Edited coefficients (file -> edited): k_LR 5.3 -> 10.6"
+    );
+    // The SVG export carries both, and so does every other view (here Fig. 5).
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("trajectory.svg");
+    app.export_view(&svg, (1200, 800), ExportFormat::Svg)
+        .unwrap();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("turning -35 deg, k_LR 5.3 -&gt; 10.6"),
+        "legend"
+    );
+    assert!(text.contains("Edited coefficients (file -&gt; edited): k_LR 5.3 -&gt; 10.6"));
+    for view in [View::Time, View::Forces, View::CrossFlow, View::Propulsion] {
+        app.view = view;
+        let figures = app.current_figures();
+        assert!(
+            figures
+                .iter()
+                .all(|f| f.caption.ends_with("k_LR 5.3 -> 10.6")),
+            "{view:?}"
+        );
+    }
+    // The CSV's first line is a comment naming the edit.
+    let csv = dir.path().join("history.csv");
+    app.export_history_csv(&csv).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(
+        text.lines().next(),
+        Some("# Edited coefficients (file -> edited): k_LR 5.3 -> 10.6")
+    );
+    assert!(text.lines().nth(1).unwrap().starts_with("t_s,x0_m,"));
+    // Reset: no note, no caption.
+    app.session.reset_all();
+    app.session.wait();
+    app.view = View::Trajectory;
+    let figures = app.current_figures();
+    assert_eq!(figures[0].caption, "");
+    assert_eq!(figures[0].panels[0].series[0].label, "turning -35 deg");
+}

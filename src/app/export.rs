@@ -64,21 +64,24 @@ pub fn figures(
 
 /// The run's history as CSV: the integrator's samples, or with `sample_s` rows that
 /// far apart plus the events (see [`crate::simulation::resample`]). `ship` is the
-/// run's ship, whose forces are evaluated at the new instants.
+/// run's ship, whose forces are evaluated at the new instants. A `comment` (what was
+/// edited) goes first, as a line starting with `#`.
 pub fn history_csv(
     run: &ManeuverRun,
     ship: &Ship,
     sample_s: Option<f64>,
+    comment: Option<&str>,
     path: &Path,
 ) -> Result<(), ExportError> {
-    let bytes = match sample_s {
+    let mut bytes = comment.map_or_else(Vec::new, |c| format!("# {c}\n").into_bytes());
+    bytes.extend(match sample_s {
         Some(interval_s) => {
             let times = sample_times(&run.history, interval_s, true)?;
             let sampled = resample(&run.history, ship, run.setup.condition.scale(), &times);
             history_csv::to_csv(&sampled)?
         }
         None => history_csv::to_csv(&run.history)?,
-    };
+    });
     write_atomically(path, &bytes).map_err(|source| ExportError::Write {
         path: path.to_owned(),
         source,

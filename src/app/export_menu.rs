@@ -8,6 +8,7 @@ use eframe::egui;
 use super::export::{self, ExportError, ExportFormat, PNG_SIZES};
 use super::session::Session;
 use super::views::AppView;
+use crate::coefficients::edits::{caption, edits};
 use crate::model::ship::Ship;
 use crate::simulation::resample::MIN_INTERVAL_S;
 
@@ -37,7 +38,8 @@ pub fn export_history_csv(
 ) -> Result<(), ExportError> {
     let run = session.current.as_ref().ok_or(ExportError::NoRun)?;
     let ship = Ship::from_file(&session.edited);
-    export::history_csv(run, &ship, sample_s, path)
+    let comment = caption(&edits(&session.file, &session.edited));
+    export::history_csv(run, &ship, sample_s, comment.as_deref(), path)
 }
 
 /// Writes the figures `view` shows (what the menu does after its dialog).

@@ -10,6 +10,7 @@
 
 use crate::ship::file::ShipFile;
 
+pub mod edits;
 mod scalars;
 use scalars::scalars;
 

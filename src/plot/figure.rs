@@ -198,6 +198,8 @@ pub struct Figure {
     pub title: String,
     pub columns: usize,
     pub panels: Vec<Panel>,
+    /// A line under the panels (what was edited); empty for none.
+    pub caption: String,
 }
 
 impl Figure {
@@ -206,6 +208,7 @@ impl Figure {
             title: title.into(),
             columns: columns.max(1),
             panels,
+            caption: String::new(),
         }
     }
 

@@ -167,6 +167,8 @@ mod tests {
         let font = font().unwrap();
         assert!(font.face.glyph_index('β').is_some());
         assert!(font.face.glyph_index('ψ').is_some());
+        // It has no arrows: captions write "k_LR 5.3 -> 10.6".
+        assert!(font.face.glyph_index('→').is_none());
         let wide = font.text_width("MMMM", 20.0);
         let narrow = font.text_width("iiii", 20.0);
         assert!(wide > 2.0 * narrow && wide < 80.0, "{wide} {narrow}");

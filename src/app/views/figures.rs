@@ -10,6 +10,7 @@ use super::ViewContext;
 use crate::app::plot_view::PlotView;
 use crate::app::run_identity::RunIdentity;
 use crate::app::session::Session;
+use crate::coefficients::edits::{caption, edits, legend_note};
 use crate::model::ship::Ship;
 use crate::plot::figure::{Dash, Figure};
 use crate::plot::figures::{FigureName, LabelledRun, build};
@@ -29,7 +30,11 @@ fn edited_ship(session: &Session) -> Ship {
 /// drawn as its identity says: the edited run under the maneuver's name, the file's
 /// values as a grey ghost.
 pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
-    let maneuver = session.editor.label();
+    let edits = edits(&session.file, &session.edited);
+    let maneuver = match legend_note(&edits) {
+        Some(note) => format!("{}, {note}", session.editor.label()),
+        None => session.editor.label(),
+    };
     let runs: Vec<LabelledRun> = session
         .runs()
         .map(|(identity, run)| {
@@ -40,7 +45,14 @@ pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
             LabelledRun::new(label, run).with_style(identity.style())
         })
         .collect();
-    build(name, &edited_ship(session), &runs)
+    let mut figure = build(name, &edited_ship(session), &runs);
+    figure.caption = caption(&edits).unwrap_or_default();
+    figure
+}
+
+/// Every edited coefficient, for a figure's caption; empty when nothing is edited.
+pub fn edited_caption(session: &Session) -> String {
+    caption(&edits(&session.file, &session.edited)).unwrap_or_default()
 }
 
 /// A figure of the ship's forces (Figs. 5-10) from the edited coefficients, with the
@@ -67,6 +79,7 @@ pub fn forces_figure(name: FigureName, session: &Session) -> Figure {
         ghosts.append(&mut panel.series);
         panel.series = ghosts;
     }
+    edited.caption = edited_caption(session);
     edited
 }
 

@@ -9,6 +9,7 @@ use std::thread;
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
+use super::figures::edited_caption;
 use super::{AppView, ViewContext};
 use crate::app::plot_view::PlotView;
 use crate::app::session::Session;
@@ -144,7 +145,9 @@ impl SensitivityView {
             Some(Err(e)) => self.problem = Some(e.to_string()),
             Some(Ok(sweep)) => {
                 let context = sweep_context(session);
-                self.figures = Arc::new(vec![tornado::figure(&sweep, &context, DEFAULT_BARS)]);
+                let mut figure = tornado::figure(&sweep, &context, DEFAULT_BARS);
+                figure.caption = edited_caption(session);
+                self.figures = Arc::new(vec![figure]);
                 self.sweep = Some(Arc::new(sweep));
                 self.revision += 1;
             }

@@ -245,10 +245,24 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         0.0,
     );
 
+    let caption_height = if figure.caption.is_empty() {
+        0.0
+    } else {
+        1.8 * m.label_px
+    };
+    text(
+        &mut items,
+        &figure.caption,
+        [0.5 * width, height - 0.6 * m.label_px],
+        fitting_size(&figure.caption, m.label_px, 0.96 * width),
+        Anchor::Middle,
+        0.0,
+    );
+
     let columns = figure.columns.max(1);
     let rows = figure.rows().max(1);
     let cell_width = width / columns as f64;
-    let cell_height = (height - title_height) / rows as f64;
+    let cell_height = (height - title_height - caption_height) / rows as f64;
     // A single column of panels over the same x quantity shares its x axis: one range,
     // and tick labels only under the bottom panel (the stacked time histories).
     let shared_x = columns == 1
