@@ -405,3 +405,29 @@ fn exports_name_the_edited_coefficients() {
     assert_eq!(figures[0].caption, "");
     assert_eq!(figures[0].panels[0].series[0].label, "turning -35 deg");
 }
+
+#[test]
+fn the_whole_run_switch_draws_a_turn_past_720_deg() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let end_of_track = |app: &mut QuadrantApp| {
+        let figures = app.current_figures();
+        let track = &figures[0].panels[0].series_times_s[0];
+        (figures[0].title.clone(), *track.last().unwrap())
+    };
+    let run_end = harness
+        .state()
+        .session
+        .current
+        .as_ref()
+        .unwrap()
+        .history
+        .duration_s();
+    let (title, drawn_to) = end_of_track(harness.state_mut());
+    assert!(title.contains("every 90 deg of heading change"), "{title}");
+    assert!(drawn_to < 0.8 * run_end, "{drawn_to} of {run_end}");
+    harness.get_by_label("whole run").click();
+    harness.run();
+    let (title, drawn_to) = end_of_track(harness.state_mut());
+    assert!(title.ends_with(" s and at the end)"), "{title}");
+    assert_eq!(drawn_to, run_end);
+}

@@ -266,3 +266,93 @@ fn csv_rows_can_be_sampled_at_a_fixed_interval() {
         "--sample-s: the sample interval must be a number of seconds from 0.01",
     );
 }
+
+/// The `<text>` elements of an SVG file.
+#[cfg(feature = "plot")]
+fn svg_texts(path: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let document = roxmltree::Document::parse(&text).unwrap();
+    document
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(String::from))
+        .collect()
+}
+
+#[cfg(feature = "plot")]
+#[test]
+fn long_turns_are_drawn_to_720_deg_unless_the_whole_run_is_asked_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let [png, svg] = ["t.png", "t.svg"].map(|n| dir.path().join(n));
+    let (png, svg) = (png.to_str().unwrap(), svg.to_str().unwrap());
+    let base = [
+        "plot",
+        "--figure",
+        "trajectory",
+        "--maneuver",
+        "turning:-35",
+        "--png",
+        png,
+        "--svg",
+        svg,
+    ];
+    let (code, _, stderr) = output(&base);
+    assert_eq!(code, 0, "{stderr}");
+    let texts = svg_texts(Path::new(svg));
+    let heading = "Trajectories (ship outlines every 90 deg of heading change and at the end)";
+    assert!(texts.iter().any(|t| t == heading), "{texts:?}");
+    let mut whole = base.to_vec();
+    whole.push("--whole-run");
+    let (code, _, stderr) = output(&whole);
+    assert_eq!(code, 0, "{stderr}");
+    let texts = svg_texts(Path::new(svg));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("Trajectories (ship outlines every")
+                && t.ends_with(" s and at the end)")),
+        "{texts:?}"
+    );
+    // The time histories' axis ends near 720 deg's time by default (about 1900 s in
+    // this turn), and at the run's end (past 3500 s) with --whole-run.
+    let time_axis_end = |extra: &[&str]| -> f64 {
+        let mut args = vec![
+            "plot",
+            "--figure",
+            "timeseries",
+            "--maneuver",
+            "turning:-35",
+            "--png",
+            png,
+            "--svg",
+            svg,
+        ];
+        args.extend(extra);
+        let (code, _, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        svg_texts(Path::new(svg))
+            .iter()
+            .filter_map(|t| t.parse::<f64>().ok())
+            .fold(0.0, f64::max)
+    };
+    let (short, long) = (time_axis_end(&[]), time_axis_end(&["--whole-run"]));
+    assert!(short < long, "{short} {long}");
+    // run --png draws the same way; its characteristics come from the whole run.
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--json",
+            "--png",
+            png,
+        ];
+        args.extend(extra);
+        let (code, stdout, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        stdout
+    };
+    assert_eq!(run(&[]), run(&["--whole-run"]));
+}

@@ -6,7 +6,7 @@ use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{ManeuverRun, RunSetup, simulate};
 use quadrant::plot::export::{parse_size, write_figures};
-use quadrant::plot::figures::{FigureName, LabelledRun, build};
+use quadrant::plot::figures::{Extent, FigureName, LabelledRun, build};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
@@ -24,6 +24,9 @@ pub struct PlotArgs {
     /// Fixed duration of every run in seconds (e.g. to compare a turn with crashbacks).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<f64>,
+    /// Draw every run whole; by default up to 720 deg of heading change.
+    #[arg(long = "whole-run")]
+    whole_run: bool,
     /// Write the figure as PNG.
     #[arg(long, value_name = "FILE")]
     png: PathBuf,
@@ -33,6 +36,15 @@ pub struct PlotArgs {
     /// Canvas size in pixels.
     #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = parse_size)]
     size: (u32, u32),
+}
+
+/// The extent `--whole-run` selects.
+pub(super) fn extent(whole_run: bool) -> Extent {
+    if whole_run {
+        Extent::WholeRun
+    } else {
+        Extent::default()
+    }
 }
 
 /// A legend label for a run: the maneuver as the command line wrote it.
@@ -60,7 +72,9 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
     let labelled: Vec<LabelledRun> = runs
         .iter()
         .zip(&args.maneuver)
-        .map(|(run, arg)| LabelledRun::new(run_label(&arg.spec, run), run))
+        .map(|(run, arg)| {
+            LabelledRun::new(run_label(&arg.spec, run), run).with_extent(extent(args.whole_run))
+        })
         .collect();
     let figure = build(args.figure, &ship, &labelled);
     write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())

@@ -51,6 +51,10 @@ pub struct RunArgs {
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
+    /// Draw the whole run in --png/--svg; by default up to 720 deg of heading change.
+    #[cfg(feature = "plot")]
+    #[arg(long = "whole-run")]
+    whole_run: bool,
     /// Canvas size of the plot in pixels.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "WxH", default_value = "1800x900", value_parser = quadrant::plot::export::parse_size)]
@@ -82,10 +86,10 @@ pub fn run(args: RunArgs) -> Result<String, String> {
     #[cfg(feature = "plot")]
     if args.png.is_some() || args.svg.is_some() {
         use quadrant::plot::figures::{FigureName, LabelledRun, build};
-        let labelled = [LabelledRun::new(
-            super::plot::run_label(&args.maneuver.spec, &run),
-            &run,
-        )];
+        let labelled = [
+            LabelledRun::new(super::plot::run_label(&args.maneuver.spec, &run), &run)
+                .with_extent(super::plot::extent(args.whole_run)),
+        ];
         let figures = [
             build(FigureName::Trajectory, &ship, &labelled),
             build(FigureName::Timeseries, &ship, &labelled),

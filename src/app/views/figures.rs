@@ -13,7 +13,7 @@ use crate::app::session::Session;
 use crate::coefficients::edits::{caption, edits, legend_note};
 use crate::model::ship::Ship;
 use crate::plot::figure::{Dash, Figure};
-use crate::plot::figures::{FigureName, LabelledRun, build};
+use crate::plot::figures::{Extent, FigureName, LabelledRun, build};
 use crate::ship::validate::validate;
 
 /// The ship the figures show: the edited one where its values are valid, else the
@@ -29,7 +29,7 @@ fn edited_ship(session: &Session) -> Ship {
 /// A figure of the session's runs (trajectory, time histories), each run labelled and
 /// drawn as its identity says: the edited run under the maneuver's name, the file's
 /// values as a grey ghost.
-pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
+pub fn runs_figure(name: FigureName, session: &Session, extent: Extent) -> Figure {
     let edits = edits(&session.file, &session.edited);
     let maneuver = match legend_note(&edits) {
         Some(note) => format!("{}, {note}", session.editor.label()),
@@ -42,7 +42,9 @@ pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
                 RunIdentity::Edited => maneuver.clone(),
                 RunIdentity::FileValues => identity.name().to_owned(),
             };
-            LabelledRun::new(label, run).with_style(identity.style())
+            LabelledRun::new(label, run)
+                .with_style(identity.style())
+                .with_extent(extent)
         })
         .collect();
     let mut figure = build(name, &edited_ship(session), &runs);
@@ -83,12 +85,37 @@ pub fn forces_figure(name: FigureName, session: &Session) -> Figure {
     edited
 }
 
+/// The "whole run" switch of the trajectory and time views: by default a run is drawn
+/// up to 720 deg of heading change ([`Extent::default`]).
+pub fn whole_run_switch(ui: &mut egui::Ui, whole_run: &mut bool) {
+    ui.checkbox(whole_run, "whole run").on_hover_text(
+        "Draw every second of the run; by default runs are drawn up to 720 deg of heading change (the characteristics always come from the whole run)",
+    );
+}
+
+/// The extent the switch selects.
+pub fn extent(whole_run: bool) -> Extent {
+    if whole_run {
+        Extent::WholeRun
+    } else {
+        Extent::default()
+    }
+}
+
+/// What a plot's figures were built for: the session's revision and the view's own
+/// setting.
+type BuildKey = (u64, u64);
+
 /// A plot and the figures it last showed with the session revision they were built
 /// at (shared, not copied, frame to frame).
 #[derive(Default)]
 pub struct CachedPlot {
     plot: PlotView,
-    built: Option<(u64, Arc<Vec<Figure>>)>,
+    /// The figures with the session revision and the view's own setting they were
+    /// built for.
+    built: Option<(BuildKey, Arc<Vec<Figure>>)>,
+    /// Counts the builds, so that the plot redraws after each.
+    builds: u64,
 }
 
 impl CachedPlot {
@@ -98,20 +125,31 @@ impl CachedPlot {
         session: &Session,
         build: impl FnOnce() -> Vec<Figure>,
     ) -> Arc<Vec<Figure>> {
-        if let Some((revision, figures)) = &self.built
-            && *revision == session.revision
+        self.figures_for(session, 0, build)
+    }
+
+    /// [`Self::figures`] for a view whose own `setting` (a switch) changes them too.
+    pub fn figures_for(
+        &mut self,
+        session: &Session,
+        setting: u64,
+        build: impl FnOnce() -> Vec<Figure>,
+    ) -> Arc<Vec<Figure>> {
+        let key = (session.revision, setting);
+        if let Some((built_for, figures)) = &self.built
+            && *built_for == key
         {
             return Arc::clone(figures);
         }
         let figures = Arc::new(build());
-        self.built = Some((session.revision, Arc::clone(&figures)));
+        self.built = Some((key, Arc::clone(&figures)));
+        self.builds += 1;
         figures
     }
 
     /// Draws `figures` (from [`Self::figures`]) in all the space `ui` has.
     pub fn show(&mut self, ui: &mut egui::Ui, ctx: &ViewContext<'_>, figures: &[Figure]) {
-        self.plot
-            .show(ui, ctx.render_state, figures, ctx.session.revision);
+        self.plot.show(ui, ctx.render_state, figures, self.builds);
     }
 
     pub fn fit(&mut self) {

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use eframe::egui;
 
-use super::figures::{CachedPlot, runs_figure};
+use super::figures::{CachedPlot, extent, runs_figure, whole_run_switch};
 use super::{AppView, ViewContext};
 use crate::app::session::Session;
 use crate::plot::figure::Figure;
@@ -14,6 +14,8 @@ use crate::plot::figures::FigureName;
 #[derive(Default)]
 pub struct TimeView {
     plot: CachedPlot,
+    /// Draw the whole run instead of up to 720 deg of heading change.
+    pub whole_run: bool,
 }
 
 impl AppView for TimeView {
@@ -27,9 +29,18 @@ impl AppView for TimeView {
     }
 
     fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
-        self.plot.figures(session, || {
-            vec![runs_figure(FigureName::Timeseries, session)]
+        let whole_run = self.whole_run;
+        self.plot.figures_for(session, u64::from(whole_run), || {
+            vec![runs_figure(
+                FigureName::Timeseries,
+                session,
+                extent(whole_run),
+            )]
         })
+    }
+
+    fn toolbar(&mut self, ui: &mut egui::Ui) {
+        whole_run_switch(ui, &mut self.whole_run);
     }
 
     fn fit(&mut self) {

@@ -4,6 +4,7 @@
 //! tornado chart of a coefficient sensitivity sweep.
 
 pub mod cross_flow;
+pub mod extent;
 pub mod hull_forces;
 pub mod propulsion;
 pub mod style;
@@ -17,6 +18,8 @@ use std::str::FromStr;
 use crate::maneuver::ManeuverRun;
 use crate::model::ship::Ship;
 use crate::plot::figure::Figure;
+use crate::simulation::history::History;
+pub use extent::Extent;
 pub use trajectory::HullOutline;
 
 pub use style::RunStyle;
@@ -27,6 +30,8 @@ pub struct LabelledRun<'a> {
     pub label: String,
     pub run: &'a ManeuverRun,
     pub style: RunStyle,
+    /// How much of the run the trajectory and time histories draw.
+    pub extent: Extent,
 }
 
 impl<'a> LabelledRun<'a> {
@@ -36,7 +41,18 @@ impl<'a> LabelledRun<'a> {
             label: label.into(),
             run,
             style: RunStyle::Series,
+            extent: Extent::default(),
         }
+    }
+
+    /// The same run drawn to `extent`.
+    pub fn with_extent(self, extent: Extent) -> Self {
+        Self { extent, ..self }
+    }
+
+    /// The part of the run's history that is drawn.
+    pub fn drawn_history(&self) -> std::borrow::Cow<'a, History> {
+        self.extent.drawn(&self.run.history)
     }
 
     /// The same run drawn in `style`.

@@ -116,8 +116,7 @@ pub fn figure(runs: &[LabelledRun]) -> Figure {
                 .enumerate()
                 .map(|(i, labelled)| {
                     let mut points: Vec<[f64; 2]> = labelled
-                        .run
-                        .history
+                        .drawn_history()
                         .samples
                         .iter()
                         .map(|s| [s.time_s, (quantity.value)(s)])

@@ -10,6 +10,7 @@ use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series
 use crate::simulation::history::{Component, History};
 
 use super::LabelledRun;
+use super::extent::{HEADING_OUTLINE_STEP_DEG, heading_outline_times_s, outlines_by_heading};
 
 /// Outline spacings to choose from, in seconds; beyond the last, multiples of 1800 s.
 const NICE_INTERVALS_S: [f64; 22] = [
@@ -114,13 +115,13 @@ pub fn outline_times_s(history: &History, interval_s: Option<f64>) -> Vec<f64> {
 fn run_outlines(
     history: &History,
     outline: &HullOutline,
-    interval_s: Option<f64>,
+    times_s: &[f64],
     fill: Color,
     color: Color,
 ) -> Vec<Shape> {
-    outline_times_s(history, interval_s)
-        .into_iter()
-        .filter_map(|t| {
+    times_s
+        .iter()
+        .filter_map(|&t| {
             let x0 = history.value_at(Component::X0, t)?;
             let y0 = history.value_at(Component::Y0, t)?;
             let psi = history.value_at(Component::Psi, t)?;
@@ -142,13 +143,13 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
     let mut panel = Panel::new("Trajectory", Axis::new("y0 (m)"), Axis::new("x0 (m)"));
     panel.equal_scale = true;
     panel.legend = LegendPosition::TopLeft;
-    let longest = runs
-        .iter()
-        .map(|r| r.run.history.duration_s())
-        .fold(0.0, f64::max);
+    let drawn: Vec<_> = runs.iter().map(LabelledRun::drawn_history).collect();
+    let by_heading = outlines_by_heading(drawn.iter().map(|h| h.as_ref()));
+    let longest = drawn.iter().map(|h| h.duration_s()).fold(0.0, f64::max);
     let interval = outline_interval_s(longest);
-    for (i, labelled) in runs.iter().enumerate() {
-        let history = &labelled.run.history;
+    let step_rad = HEADING_OUTLINE_STEP_DEG.to_radians();
+    for (i, (labelled, history)) in runs.iter().zip(&drawn).enumerate() {
+        let history = history.as_ref();
         let series = Series {
             label: labelled.label.clone(),
             points: history
@@ -161,11 +162,19 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
         let times_s = history.samples.iter().map(|s| s.time_s).collect();
         panel.push_timed_series(series, times_s);
         let (fill, color) = (labelled.style.outline_fill(i), labelled.style.color(i));
+        let times = if by_heading {
+            heading_outline_times_s(history, step_rad)
+        } else {
+            outline_times_s(history, interval)
+        };
         panel
             .shapes
-            .extend(run_outlines(history, &outline, interval, fill, color));
+            .extend(run_outlines(history, &outline, &times, fill, color));
     }
     let title = match interval {
+        _ if by_heading => format!(
+            "Trajectories (ship outlines every {HEADING_OUTLINE_STEP_DEG} deg of heading change and at the end)"
+        ),
         Some(s) => format!("Trajectories (ship outlines every {s} s and at the end)"),
         None => "Trajectories".to_string(),
     };
