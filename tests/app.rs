@@ -13,7 +13,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
 use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
-use quadrant::characteristics::Characteristics;
+use quadrant::characteristics::{Characteristic, Characteristics};
 use quadrant::maneuver::Maneuver;
 
 fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
@@ -157,4 +157,48 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     });
     harness.run_steps(3);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
+}
+
+#[test]
+fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs() {
+    let mut harness = harness("turning:-35", View::Sensitivity);
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(1);
+    // The Cancel button appears while the sweep runs; the sweep stops at the runs in
+    // flight and says so.
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(1);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let view = harness.state().sensitivity();
+    assert!(view.sweep.is_none());
+    assert_eq!(view.problem.as_deref(), Some("the sweep was cancelled"));
+    // A whole sweep, then the advance instead of the tactical diameter: re-ranked from
+    // the same runs.
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let by_diameter = harness.state().sensitivity().sweep.clone().unwrap();
+    harness
+        .state_mut()
+        .sensitivity_mut()
+        .choose(Characteristic::Advance);
+    harness.run_steps(2);
+    let by_advance = harness.state().sensitivity().sweep.clone().unwrap();
+    assert_eq!(by_advance.characteristic, Characteristic::Advance);
+    assert!(!harness.state().sensitivity().is_running());
+    // The same perturbed values, other characteristic values.
+    let k_lr = |s: &quadrant::sensitivity::Sweep| {
+        s.rows
+            .iter()
+            .find(|r| r.key == "rudder.k_LR")
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(
+        k_lr(&by_diameter).plus.coefficient_value,
+        k_lr(&by_advance).plus.coefficient_value
+    );
+    assert_ne!(by_diameter.base, by_advance.base);
 }

@@ -426,12 +426,25 @@ mod sensitivity {
                 "alpha_01_deg_plus",
                 "change_minus_percent",
                 "change_plus_percent",
+                "elasticity",
                 "error"
             ]
         );
         let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
         let file = quadrant::ship::io::bundled_tanker().unwrap();
-        assert_eq!(rows.len(), quadrant::coefficients::catalogue(&file).len());
+        let catalogue = quadrant::coefficients::catalogue(&file);
+        // Zeros and the main dimensions are not swept, and the table says so.
+        let swept = catalogue
+            .iter()
+            .filter(|c| c.get(&file) != 0.0 && c.group != quadrant::coefficients::Group::Dimensions)
+            .count();
+        assert_eq!(rows.len(), swept);
+        assert!(
+            stdout.contains("not swept: at 0, with no relative change: "),
+            "{stdout}"
+        );
+        assert!(stdout.contains("C_DR0(0°)"), "{stdout}");
+        assert!(!rows.iter().any(|r| &r[0] == "rudder.table.C_DR0[0]"));
         let k_lr = rows.iter().find(|r| &r[0] == "rudder.k_LR").unwrap();
         assert_eq!((&k_lr[1], &k_lr[2]), ("k_LR", "Rudder and interaction"));
         let number = |text: &str| text.parse::<f64>().unwrap();
@@ -439,22 +452,113 @@ mod sensitivity {
         assert!((number(&k_lr[5]) - 1.05 * file.rudder.k_LR).abs() < 1e-12);
         // The change in % follows from the characteristic columns; the base is
         // Table 4's 7.6 deg.
-        let (minus, change) = (number(&k_lr[6]), number(&k_lr[8]));
+        let (minus, plus, change) = (number(&k_lr[6]), number(&k_lr[7]), number(&k_lr[8]));
         let base = minus / (1.0 + change / 100.0);
         assert!((base - 7.6).abs() < 0.3, "{base}");
-        assert_eq!(&k_lr[10], "");
-        // A zero drag coefficient cannot go negative: that side is empty, with why.
-        let drag = rows
+        // The elasticity is the central difference of the two runs over 2 x 5 %.
+        let elasticity = (plus - minus) / (2.0 * base) / 0.05;
+        assert!((number(&k_lr[10]) - elasticity).abs() < 1e-6 * elasticity.abs());
+        assert_eq!(&k_lr[11], "");
+    }
+
+    #[test]
+    fn all_characteristics_at_once_as_a_matrix() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("matrix.csv");
+        let args = [
+            "sensitivity",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "zigzag:20/20",
+            "--all",
+            "--json",
+            "--csv",
+            path.to_str().unwrap(),
+        ];
+        let (code, stdout, stderr) = output(&args);
+        assert_eq!(code, 0, "{stderr}");
+        let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+        let keys: Vec<&str> = json["characteristics"]
+            .as_array()
+            .unwrap()
             .iter()
-            .find(|r| &r[0] == "rudder.table.C_DR0[0]")
+            .map(|c| c["key"].as_str().unwrap())
+            .collect();
+        assert_eq!(keys.len(), 11, "{keys:?}");
+        assert_eq!(keys[6], "alpha_01_deg");
+        let k_lr = json["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["key"] == "rudder.k_LR")
             .unwrap();
-        assert_eq!(&drag[6], "");
-        assert!(
-            drag[10].starts_with("at -5 %: invalid ship"),
-            "{:?}",
-            &drag[10]
-        );
-        assert!(!drag[7].is_empty());
+        // The same elasticity as the one-characteristic sweep of the first overshoot.
+        let mut single = ZIGZAG.to_vec();
+        let one = dir.path().join("one.csv");
+        single.extend(["--csv", one.to_str().unwrap()]);
+        assert_eq!(output(&single).0, 0);
+        let mut reader = csv::Reader::from_path(&one).unwrap();
+        let row = reader
+            .records()
+            .map(|r| r.unwrap())
+            .find(|r| &r[0] == "rudder.k_LR")
+            .unwrap();
+        let from_single: f64 = row[10].parse().unwrap();
+        let from_matrix = k_lr["elasticities"]["alpha_01_deg"].as_f64().unwrap();
+        assert_eq!(from_matrix, from_single);
+        let mut matrix = csv::Reader::from_path(&path).unwrap();
+        let header: Vec<String> = matrix.headers().unwrap().iter().map(String::from).collect();
+        assert_eq!(&header[..4], ["key", "symbol", "group", "E_T_a_s"]);
+        assert_eq!(header.len(), 3 + 11);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn ctrl_c_stops_a_sweep_cleanly() {
+        // SIGINT at a few delays after the start: too early, the handler may not be
+        // installed yet (the process dies of the signal); too late, the sweep has
+        // finished. In between the sweep must stop with one line and status 1.
+        let mut interrupted = 0;
+        for delay_ms in [150, 60, 300, 30, 600] {
+            let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_quadrant"))
+                .args([
+                    "sensitivity",
+                    "--condition",
+                    "csrs",
+                    "--maneuver",
+                    "turning:-35",
+                    "--all",
+                    "--dimensions",
+                ])
+                .stdout(std::process::Stdio::piped())
+                .stderr(std::process::Stdio::piped())
+                .spawn()
+                .unwrap();
+            std::thread::sleep(std::time::Duration::from_millis(delay_ms));
+            let signal = std::process::Command::new("kill")
+                .args(["-INT", &child.id().to_string()])
+                .status()
+                .unwrap();
+            let out = child.wait_with_output().unwrap();
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            match out.status.code() {
+                Some(1) => {
+                    assert_eq!(
+                        stderr.trim(),
+                        "error: interrupted: the sweep stopped at Ctrl-C"
+                    );
+                    assert!(out.stdout.is_empty());
+                    interrupted += 1;
+                }
+                // Finished before the signal (or the signal found no process).
+                Some(0) => assert!(!out.stdout.is_empty() || !signal.success()),
+                // Killed by SIGINT before the handler was installed.
+                None => {}
+                Some(code) => panic!("status {code}: {stderr}"),
+            }
+        }
+        assert!(interrupted > 0, "no delay caught the sweep running");
     }
 
     #[test]
@@ -512,7 +616,17 @@ mod sensitivity {
             .filter(|n| n.has_tag_name("text"))
             .filter_map(|n| n.text())
             .collect();
-        assert!(labels.contains(&"L_pp  (Dimensions)"), "{labels:?}");
+        // Ranked by |elasticity|, E beside each name: the added mass in sway tops the
+        // first overshoot; the main dimensions are not swept by default.
+        let first = labels.iter().find(|l| l.contains("  E = ")).unwrap();
+        assert!(
+            first.starts_with("Y_vd''  (Ideal fluid)  E = +"),
+            "{labels:?}"
+        );
+        assert!(
+            !labels.iter().any(|l| l.contains("(Dimensions)")),
+            "{labels:?}"
+        );
         assert!(
             labels
                 .iter()

@@ -10,14 +10,14 @@
 mod common;
 
 use std::sync::OnceLock;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use quadrant::characteristics::Characteristics;
 use quadrant::coefficients::{catalogue, find};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, RunSetup, simulate};
 use quadrant::model::ship::Ship;
-use quadrant::sensitivity::{SensitivityRow, Sweep, SweepSpec, sweep};
+use quadrant::sensitivity::{SensitivityRow, Sweep, SweepRuns, SweepSetup, run_sweep, sweep};
 use quadrant::ship::file::ShipFile;
 
 fn maneuver(spec: &str) -> Maneuver {
@@ -27,13 +27,8 @@ fn maneuver(spec: &str) -> Maneuver {
     }
 }
 
-fn spec(maneuver_spec: &str, characteristic: &str) -> SweepSpec {
-    SweepSpec {
-        condition: Condition::Csrs,
-        maneuver: maneuver(maneuver_spec),
-        characteristic: characteristic.to_string(),
-        percent: 10.0,
-    }
+fn setup(maneuver_spec: &str) -> SweepSetup {
+    SweepSetup::new(Condition::Csrs, maneuver(maneuver_spec))
 }
 
 /// The CSRS turning:-35 tactical-diameter sweep at +-10 %, run once for all tests, with
@@ -46,12 +41,14 @@ fn turning_sweep() -> &'static (Sweep, usize, usize, usize) {
         let total = AtomicUsize::new(0);
         let result = sweep(
             &common::tanker_file(),
-            &spec("turning:-35", "tactical_diameter_m"),
+            &setup("turning:-35"),
+            "tactical_diameter_m",
             &|done, all| {
                 calls.fetch_add(1, Ordering::Relaxed);
                 largest.fetch_max(done, Ordering::Relaxed);
                 total.store(all, Ordering::Relaxed);
             },
+            &AtomicBool::new(false),
         );
         match result {
             Ok(s) => (
@@ -142,68 +139,137 @@ fn rudder_lift_outranks_the_surge_cross_term_for_the_tactical_diameter() {
         effect("rudder.k_LR"),
         effect("ideal_fluid.X_vv_bis")
     );
-    // The waterline length is listed but enters no equation.
-    assert_eq!(effect("dimensions.LWL_m"), 0.0);
-    // Sorted by the larger |change|, largest first.
-    let effects: Vec<f64> = sweep
+    // Sorted by |elasticity|, largest first.
+    let elasticities: Vec<f64> = sweep
         .rows
         .iter()
-        .filter_map(|r| r.effect_percent(sweep.base))
+        .filter_map(|r| r.elasticity(sweep.base, sweep.percent))
+        .map(f64::abs)
         .collect();
-    assert!(effects.windows(2).all(|w| w[0] >= w[1]), "{effects:?}");
+    assert!(
+        elasticities.windows(2).all(|w| w[0] >= w[1]),
+        "{elasticities:?}"
+    );
+    // k_LR's elasticity from its two sides by hand.
+    let k = row(sweep, "rudder.k_LR");
+    let (Ok(minus), Ok(plus)) = (&k.minus.characteristic, &k.plus.characteristic) else {
+        panic!("k_LR not computed");
+    };
+    let by_hand = (plus - minus) / (2.0 * sweep.base) / 0.1;
+    assert_eq!(k.elasticity(sweep.base, 10.0), Some(by_hand));
+    assert!(by_hand < -0.1, "{by_hand}");
 }
 
 #[test]
-fn every_coefficient_has_a_row_and_progress_reaches_the_total() {
+fn every_swept_coefficient_has_a_row_and_progress_reaches_the_total() {
     let (sweep, calls, largest, total) = turning_sweep();
-    let coefficients = catalogue(&common::tanker_file());
-    assert_eq!(sweep.rows.len(), coefficients.len());
+    let file = common::tanker_file();
+    let coefficients = catalogue(&file);
+    // Every coefficient is either a row or left out; zeros and main dimensions out.
     for c in &coefficients {
-        assert_eq!(
-            sweep.rows.iter().filter(|r| r.key == c.key).count(),
-            1,
-            "{}",
-            c.key
-        );
+        let rows = sweep.rows.iter().filter(|r| r.key == c.key).count();
+        let left_out = sweep.left_out.iter().filter(|l| l.key == c.key).count();
+        assert_eq!(rows + left_out, 1, "{}", c.key);
+        let expected_out =
+            c.get(&file) == 0.0 || c.group == quadrant::coefficients::Group::Dimensions;
+        assert_eq!(left_out == 1, expected_out, "{}", c.key);
     }
-    assert_eq!(*total, 1 + 2 * coefficients.len());
+    assert!(sweep.rows.len() > 60, "{}", sweep.rows.len());
+    assert_eq!(*total, 1 + 2 * sweep.rows.len());
     assert_eq!(*calls, *total);
     assert_eq!(*largest, *total);
 }
 
 #[test]
-fn an_invalid_perturbed_value_is_a_row_error_not_a_failure() {
+fn no_zero_valued_coefficient_is_perturbed_relatively() {
     let (sweep, ..) = turning_sweep();
-    // C_DR0(0 deg) is 0 in the tanker: it moves by 10 % of its slider range 0..1.2, and
-    // -0.12 is no drag coefficient.
-    let drag = row(sweep, "rudder.table.C_DR0[0]");
-    assert_eq!(drag.base_value, 0.0);
-    assert!((drag.minus.coefficient_value + 0.12).abs() < 1e-15);
-    assert!((drag.plus.coefficient_value - 0.12).abs() < 1e-15);
-    let Err(message) = &drag.minus.characteristic else {
-        panic!("computed {:?}", drag.minus);
-    };
+    // C_DR0(0 deg) is 0 in the tanker: it is named among the left out, not swept.
+    assert!(sweep.rows.iter().all(|r| r.base_value != 0.0));
     assert!(
-        message.contains("rudder.table.C_DR0[0]") && message.contains("out of range"),
-        "{message}"
+        sweep
+            .left_out
+            .iter()
+            .any(|l| l.key == "rudder.table.C_DR0[0]")
     );
-    // The other side still counts: more drag at the rudder's neutral angle, a tighter turn.
-    assert!(
-        drag.plus
-            .change_percent(sweep.base)
-            .is_some_and(|c| c < 0.0)
-    );
-    let error = drag.error(10.0).unwrap_or_default();
-    assert!(error.starts_with("at -10 %: invalid ship: "), "{error}");
+    for r in &sweep.rows {
+        for (side, factor) in [(&r.minus, 0.9), (&r.plus, 1.1)] {
+            let relative = side.coefficient_value / r.base_value;
+            assert!((relative - factor).abs() < 1e-12, "{}: {relative}", r.key);
+        }
+    }
     assert!(row(sweep, "rudder.k_LR").error(10.0).is_none());
+}
+
+/// The runs of the CSRS 35 deg turn, every characteristic at once.
+fn turning_runs() -> &'static SweepRuns {
+    static RUNS: OnceLock<SweepRuns> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        match run_sweep(
+            &common::tanker_file(),
+            &setup("turning:-35"),
+            &|_, _| {},
+            &AtomicBool::new(false),
+        ) {
+            Ok(r) => r,
+            Err(e) => panic!("{e}"),
+        }
+    })
+}
+
+#[test]
+fn the_matrix_row_for_k_lr_equals_direct_perturbed_runs() {
+    let matrix = turning_runs().matrix();
+    let file = common::tanker_file();
+    let k_lr = file.rudder.k_LR;
+    let run_of = |value: f64| {
+        let mut perturbed = file.clone();
+        perturbed.rudder.k_LR = value;
+        let ship = Ship::from_file(&perturbed);
+        let run_setup = RunSetup::new(&ship, Condition::Csrs, maneuver("turning:-35"));
+        Characteristics::of(&simulate(&ship, &run_setup).unwrap())
+    };
+    let (base, minus, plus) = (run_of(k_lr), run_of(0.9 * k_lr), run_of(1.1 * k_lr));
+    assert!(
+        matrix.characteristics.len() >= 10,
+        "{:?}",
+        matrix.characteristics
+    );
+    for (column, c) in matrix.characteristics.iter().enumerate() {
+        let (b, m, p) = (
+            base.get(*c).unwrap(),
+            minus.get(*c).unwrap(),
+            plus.get(*c).unwrap(),
+        );
+        let direct = (p - m) / (2.0 * b) / 0.1;
+        let swept = matrix.get("rudder.k_LR", *c).unwrap();
+        assert!(
+            (swept - direct).abs() <= 1e-9 * direct.abs().max(1e-6),
+            "{c}: swept {swept}, direct {direct}"
+        );
+        assert_eq!(matrix.base[column], b);
+    }
+    // The tactical diameter's column agrees with the one-characteristic ranking.
+    let (sweep, ..) = turning_sweep();
+    assert_eq!(
+        matrix.get(
+            "rudder.k_LR",
+            quadrant::characteristics::Characteristic::TacticalDiameter
+        ),
+        row(sweep, "rudder.k_LR").elasticity(sweep.base, 10.0)
+    );
+    // Rows with the largest effect first.
+    let largest: Vec<f64> = matrix.rows.iter().filter_map(|r| r.largest()).collect();
+    assert!(largest.windows(2).all(|w| w[0] >= w[1]));
 }
 
 #[test]
 fn the_first_overshoot_sweep_of_a_zigzag() {
     let result = match sweep(
         &common::tanker_file(),
-        &spec("zigzag:20/20", "first overshoot"),
+        &setup("zigzag:20/20"),
+        "first overshoot",
         &|_, _| {},
+        &AtomicBool::new(false),
     ) {
         Ok(s) => s,
         Err(e) => panic!("{e}"),
@@ -213,7 +279,6 @@ fn the_first_overshoot_sweep_of_a_zigzag() {
     common::assert_close(result.base, 7.6, 0.3, "base first overshoot");
     let effect = |key: &str| row(&result, key).effect_percent(result.base).unwrap_or(0.0);
     assert!(effect("rudder.k_LR") > 5.0 * effect("ideal_fluid.X_vv_bis"));
-    assert_eq!(effect("dimensions.LWL_m"), 0.0);
     // A monotone effect: the two sides change the overshoot in opposite directions.
     let k_lr = row(&result, "rudder.k_LR");
     let minus = k_lr.minus.change_percent(result.base).unwrap_or(0.0);

@@ -162,6 +162,10 @@ impl QuadrantApp {
         &self.views.sensitivity
     }
 
+    pub fn sensitivity_mut(&mut self) -> &mut SensitivityView {
+        &mut self.views.sensitivity
+    }
+
     /// Shows the coefficient `key` in the panel: its group opened, the row marked and
     /// scrolled into view.
     pub fn select_coefficient(&mut self, key: String) {

@@ -7,6 +7,7 @@ mod gui;
 mod plot;
 mod run;
 mod sensitivity;
+mod sensitivity_output;
 mod spp;
 mod validate;
 

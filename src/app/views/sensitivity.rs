@@ -1,8 +1,10 @@
 //! The app's sensitivity explorer: a sweep of every coefficient at -p % and +p %
 //! ([`crate::sensitivity`]) for the current maneuver, run on a worker thread with a
-//! progress bar, shown as a tornado chart whose bars select their coefficient.
+//! progress bar and a Cancel button. One sweep gives every characteristic: a tornado
+//! chart of the chosen one (its bars select their coefficient), re-ranked without new
+//! runs when another characteristic is chosen.
 
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::thread;
 
@@ -16,22 +18,33 @@ use crate::characteristics::{Characteristic, characteristics_of};
 use crate::maneuver::Maneuver;
 use crate::plot::figure::Figure;
 use crate::plot::figures::tornado::{self, DEFAULT_BARS};
-use crate::sensitivity::{DEFAULT_PERCENT, SensitivityError, Sweep, SweepSpec, sweep};
+use crate::sensitivity::{
+    DEFAULT_PERCENT, SensitivityError, Sweep, SweepRuns, SweepSetup, run_sweep,
+};
 
 /// What a sweep reports while it runs, shared with its worker thread.
 #[derive(Default)]
 struct Progress {
     done: AtomicUsize,
     total: AtomicUsize,
-    outcome: Mutex<Option<Result<Sweep, SensitivityError>>>,
+    /// Set by Cancel; the sweep starts no run after it.
+    cancel: AtomicBool,
+    outcome: Mutex<Option<Result<SweepRuns, SensitivityError>>>,
 }
 
 pub struct SensitivityView {
     pub characteristic: Option<Characteristic>,
     pub percent: f64,
+    /// Whether the main dimensions are swept too (off: they change the ship, not its
+    /// hydrodynamics).
+    pub include_dimensions: bool,
     running: Option<Arc<Progress>>,
-    /// The last finished sweep, the figure drawn from it and their revision.
+    /// The runs of the last finished sweep, and its ranking of the chosen
+    /// characteristic.
+    runs: Option<Arc<SweepRuns>>,
     pub sweep: Option<Arc<Sweep>>,
+    /// The ship, condition and maneuver the runs were made for, for titles.
+    context: String,
     figures: Arc<Vec<Figure>>,
     revision: u64,
     pub problem: Option<String>,
@@ -43,8 +56,11 @@ impl Default for SensitivityView {
         Self {
             characteristic: None,
             percent: DEFAULT_PERCENT,
+            include_dimensions: false,
             running: None,
+            runs: None,
             sweep: None,
+            context: String::new(),
             figures: Arc::new(Vec::new()),
             revision: 0,
             problem: None,
@@ -97,11 +113,10 @@ impl SensitivityView {
         self.characteristic = Some(characteristic);
         let mut file = session.edited.clone();
         file.approach_speed_kn = session.speed_kn;
-        let spec = SweepSpec {
-            condition: session.condition,
-            maneuver,
-            characteristic: characteristic.key().to_owned(),
+        let setup = SweepSetup {
             percent: self.percent,
+            include_dimensions: self.include_dimensions,
+            ..SweepSetup::new(session.condition, maneuver)
         };
         let progress = Arc::new(Progress::default());
         let shared = Arc::clone(&progress);
@@ -114,7 +129,7 @@ impl SensitivityView {
                     ctx.request_repaint();
                 }
             };
-            let outcome = sweep(&file, &spec, &report);
+            let outcome = run_sweep(&file, &setup, &report, &shared.cancel);
             if let Ok(mut slot) = shared.outcome.lock() {
                 *slot = Some(outcome);
             }
@@ -142,14 +157,48 @@ impl SensitivityView {
         match outcome {
             None => self.problem = Some("the sweep's worker failed".to_owned()),
             Some(Err(e)) => self.problem = Some(e.to_string()),
-            Some(Ok(sweep)) => {
-                let context = sweep_context(session);
-                self.figures = Arc::new(vec![tornado::figure(&sweep, &context, DEFAULT_BARS)]);
-                self.sweep = Some(Arc::new(sweep));
-                self.revision += 1;
+            Some(Ok(runs)) => {
+                self.context = sweep_context(session);
+                self.runs = Some(Arc::new(runs));
+                self.rank();
             }
         }
         true
+    }
+
+    /// Ranks the last sweep's runs by the chosen characteristic and redraws the chart.
+    fn rank(&mut self) {
+        let (Some(runs), Some(characteristic)) = (&self.runs, self.characteristic) else {
+            return;
+        };
+        match runs.ranking(characteristic) {
+            Ok(sweep) => {
+                self.figures = Arc::new(vec![tornado::figure(&sweep, &self.context, DEFAULT_BARS)]);
+                self.sweep = Some(Arc::new(sweep));
+                self.problem = None;
+            }
+            Err(e) => {
+                self.figures = Arc::new(Vec::new());
+                self.sweep = None;
+                self.problem = Some(e.to_string());
+            }
+        }
+        self.revision += 1;
+    }
+
+    /// Chooses the characteristic to rank by; a finished sweep is re-ranked at once,
+    /// without new runs.
+    pub fn choose(&mut self, characteristic: Characteristic) {
+        self.characteristic = Some(characteristic);
+        self.rank();
+    }
+
+    /// Asks the running sweep to stop; it finishes the runs in flight and reports
+    /// "cancelled".
+    pub fn cancel(&self) {
+        if let Some(progress) = &self.running {
+            progress.cancel.store(true, Ordering::Relaxed);
+        }
     }
 
     /// Blocks until a running sweep has finished (for tests and screenshots).
@@ -179,6 +228,7 @@ impl SensitivityView {
                 .filter(|c| names.contains(c))
                 .or_else(|| maneuver.as_ref().and_then(default_characteristic));
             let title = |c: Characteristic| c.label();
+            let before = self.characteristic;
             egui::ComboBox::from_id_salt("sensitivity characteristic")
                 .selected_text(selected.map_or_else(String::new, title))
                 .show_ui(ui, |ui| {
@@ -191,6 +241,9 @@ impl SensitivityView {
             if self.characteristic.is_none() {
                 self.characteristic = selected;
             }
+            if self.characteristic != before && before.is_some() {
+                self.rank();
+            }
             ui.label("±");
             ui.add(
                 egui::DragValue::new(&mut self.percent)
@@ -198,11 +251,16 @@ impl SensitivityView {
                     .speed(0.5)
                     .suffix(" %"),
             );
+            ui.checkbox(&mut self.include_dimensions, "main dimensions")
+                .on_hover_text("also sweep L_pp, B, C_B, the drafts, LCB and k_zz");
             let run = ui
                 .add_enabled(!self.is_running(), egui::Button::new("Run sweep"))
                 .on_hover_text("re-simulate with each coefficient at -p % and +p %");
             if run.clicked() {
                 self.start(session, Some(ui.ctx()));
+            }
+            if self.is_running() && ui.button("Cancel").clicked() {
+                self.cancel();
             }
             if let Some(progress) = &self.running {
                 let total = progress.total.load(Ordering::Relaxed).max(1);

@@ -4,6 +4,7 @@
 //! tornado chart of a coefficient sensitivity sweep.
 
 pub mod cross_flow;
+pub mod heat_map;
 pub mod hull_forces;
 pub mod propulsion;
 pub mod style;

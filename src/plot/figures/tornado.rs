@@ -1,9 +1,11 @@
 //! The tornado chart of a coefficient sensitivity sweep ([`crate::sensitivity`]): one
-//! row per coefficient, largest effect on top, with the change of the characteristic
-//! in % for the coefficient at -p % (upper bar) and at +p % (lower bar).
+//! row per coefficient, ranked by |elasticity| with the largest on top, with the
+//! change of the characteristic in % for the coefficient at -p % (upper bar) and at
+//! +p % (lower bar), and the elasticity beside its name.
 
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
+use crate::sensitivity::runs::LeftOutReason;
 use crate::sensitivity::{SensitivityRow, Sweep};
 
 use super::style;
@@ -18,12 +20,12 @@ pub const PLUS_COLOR: Color = Color::SERIES[1];
 const BAR_HEIGHT: f64 = 0.38;
 const BAR_GAP: f64 = 0.02;
 
-/// The rows drawn: the first `bars` of the sweep with at least one computed side.
+/// The rows drawn: the first `bars` of the sweep with an elasticity (both sides).
 fn shown(sweep: &Sweep, bars: usize) -> Vec<&SensitivityRow> {
     sweep
         .rows
         .iter()
-        .filter(|row| row.effect_percent(sweep.base).is_some())
+        .filter(|row| row.elasticity(sweep.base, sweep.percent).is_some())
         .take(bars)
         .collect()
 }
@@ -80,10 +82,15 @@ pub fn figure(sweep: &Sweep, context: &str, bars: usize) -> Figure {
                 .shapes
                 .push(bar(change, y - BAR_HEIGHT, y - BAR_GAP, PLUS_COLOR));
         }
-        panel
-            .y
-            .categories
-            .push((y, format!("{}  ({})", row.symbol, row.group.title())));
+        let elasticity = row.elasticity(sweep.base, p).unwrap_or(f64::NAN);
+        panel.y.categories.push((
+            y,
+            format!(
+                "{}  ({})  E = {elasticity:+.3}",
+                row.symbol,
+                row.group.title()
+            ),
+        ));
     }
     // The zero line across all rows, behind nothing: bars start on it.
     panel.series.push(Series {
@@ -105,13 +112,14 @@ pub fn figure(sweep: &Sweep, context: &str, bars: usize) -> Figure {
     )
 }
 
-/// Base value, how many rows are drawn, what the others amount to, and how many rows
-/// lack a side.
+/// Base value, the ranking rule, how many rows are drawn, what the others amount to,
+/// how many rows lack a side, and what was not swept.
 fn caption(sweep: &Sweep, count: usize) -> String {
     let effects: Vec<f64> = sweep
         .rows
         .iter()
-        .filter_map(|row| row.effect_percent(sweep.base))
+        .filter_map(|row| row.elasticity(sweep.base, sweep.percent))
+        .map(f64::abs)
         .collect();
     let unit = sweep.characteristic.unit();
     let unit = if unit == "-" {
@@ -120,14 +128,14 @@ fn caption(sweep: &Sweep, count: usize) -> String {
         format!(" {unit}")
     };
     let mut text = format!(
-        "unperturbed {:.4}{unit}; each coefficient moved by ±{} %; the largest {count} of {} effects",
+        "unperturbed {:.4}{unit}; each coefficient moved by ±{} %, ranked by |elasticity| E = (dy/y)/(dc/c); the largest {count} of {}",
         sweep.base,
         sweep.percent,
         sweep.rows.len()
     );
     if let Some(largest) = effects.iter().skip(count).copied().reduce(f64::max) {
         text += &format!(
-            "; the other {} change it by at most {largest:.3} %",
+            "; the other {} have |E| at most {largest:.3}",
             effects.len() - count
         );
     }
@@ -135,15 +143,20 @@ fn caption(sweep: &Sweep, count: usize) -> String {
     if failed > 0 {
         text += &format!("; {failed} not computable");
     }
-    let one_sided = sweep
-        .rows
+    let zero = sweep
+        .left_out
         .iter()
-        .filter(|row| {
-            row.effect_percent(sweep.base).is_some() && row.error(sweep.percent).is_some()
-        })
+        .filter(|l| l.reason == LeftOutReason::Zero)
         .count();
-    if one_sided > 0 {
-        text += &format!("; {one_sided} with one side not computable");
+    if zero > 0 {
+        text += &format!("; {zero} at 0 not swept");
+    }
+    if sweep
+        .left_out
+        .iter()
+        .any(|l| l.reason == LeftOutReason::Dimension)
+    {
+        text += "; main dimensions not swept";
     }
     text
 }
@@ -181,8 +194,13 @@ mod tests {
     use crate::condition::Condition;
     use crate::plot::layout::layout;
     use crate::sensitivity::Side;
+    use crate::sensitivity::runs::{LeftOut, RunFailure};
 
-    fn row(symbol: &str, minus: Result<f64, String>, plus: Result<f64, String>) -> SensitivityRow {
+    fn row(
+        symbol: &str,
+        minus: Result<f64, RunFailure>,
+        plus: Result<f64, RunFailure>,
+    ) -> SensitivityRow {
         SensitivityRow {
             key: format!("key.{symbol}"),
             symbol: symbol.to_string(),
@@ -199,7 +217,12 @@ mod tests {
         }
     }
 
-    /// Base 200: changes of -10/+5 %, +2/-1 %, 0.5/failed %, and one failed row.
+    fn invalid() -> RunFailure {
+        RunFailure::InvalidShip("invalid".into())
+    }
+
+    /// Base 200: changes of -10/+5 % (elasticity 0.75), +2/-1 % (-0.15), 0.5/failed %
+    /// (none), and one failed row; one coefficient at 0 left out.
     fn sweep() -> Sweep {
         Sweep {
             ship_name: "test".into(),
@@ -210,9 +233,14 @@ mod tests {
             rows: vec![
                 row("k_LR", Ok(180.0), Ok(210.0)),
                 row("X_vv''", Ok(204.0), Ok(198.0)),
-                row("L_WL", Ok(201.0), Err("invalid".into())),
-                row("bad", Err("invalid".into()), Err("invalid".into())),
+                row("L_WL", Ok(201.0), Err(invalid())),
+                row("bad", Err(invalid()), Err(invalid())),
             ],
+            left_out: vec![LeftOut {
+                key: "rudder.table.C_DR0[0]".into(),
+                symbol: "C_DR0(0°)".into(),
+                reason: LeftOutReason::Zero,
+            }],
         }
     }
 
@@ -242,42 +270,46 @@ mod tests {
         assert_eq!(
             panel.y.categories,
             vec![
-                (2.0, "k_LR  (Rudder and interaction)".to_string()),
-                (1.0, "X_vv''  (Rudder and interaction)".to_string()),
+                (
+                    2.0,
+                    "k_LR  (Rudder and interaction)  E = +0.750".to_string()
+                ),
+                (
+                    1.0,
+                    "X_vv''  (Rudder and interaction)  E = -0.150".to_string()
+                ),
             ]
         );
         assert!(figure.title.contains("tactical diameter") && figure.title.contains("test ship"));
         assert_eq!(
             panel.title,
-            "unperturbed 200.0000 m; each coefficient moved by ±10 %; the largest 2 of 4 effects; \
-             the other 1 change it by at most 0.500 %; 1 not computable; 1 with one side not computable"
+            "unperturbed 200.0000 m; each coefficient moved by ±10 %, ranked by |elasticity| \
+             E = (dy/y)/(dc/c); the largest 2 of 4; 2 not computable; 1 at 0 not swept"
         );
     }
 
     #[test]
     fn the_middle_of_a_bar_finds_its_row_again() {
         let sweep = sweep();
-        for (rank, key) in ["key.k_LR", "key.X_vv''", "key.L_WL"]
-            .into_iter()
-            .enumerate()
-        {
+        for (rank, key) in ["key.k_LR", "key.X_vv''"].into_iter().enumerate() {
             let point = bar_point(&sweep, 20, rank).unwrap();
             assert_eq!(row_at(&sweep, 20, point).map(|r| r.key.as_str()), Some(key));
         }
-        assert_eq!(bar_point(&sweep, 20, 3), None);
+        // L_WL has one side only: no elasticity, no bar.
+        assert_eq!(bar_point(&sweep, 20, 2), None);
     }
 
     #[test]
     fn a_point_on_a_row_finds_its_coefficient() {
         let sweep = sweep();
         let key = |y: f64| row_at(&sweep, 20, [3.0, y]).map(|r| r.key.as_str());
-        // Three shown rows: k_LR at y = 3, X_vv at 2, L_WL at 1.
-        assert_eq!(key(3.3), Some("key.k_LR"));
-        assert_eq!(key(2.6), Some("key.k_LR"));
-        assert_eq!(key(2.4), Some("key.X_vv''"));
-        assert_eq!(key(0.7), Some("key.L_WL"));
+        // Two shown rows: k_LR at y = 2, X_vv at 1.
+        assert_eq!(key(2.3), Some("key.k_LR"));
+        assert_eq!(key(1.6), Some("key.k_LR"));
+        assert_eq!(key(1.4), Some("key.X_vv''"));
+        assert_eq!(key(0.7), Some("key.X_vv''"));
         assert_eq!(key(0.4), None);
-        assert_eq!(key(3.6), None);
+        assert_eq!(key(2.6), None);
         assert_eq!(key(f64::NAN), None);
     }
 
@@ -286,8 +318,8 @@ mod tests {
         let placed = layout(&figure(&sweep(), "test ship", 20), 1200, 800);
         let texts = placed.scene.texts();
         for expected in [
-            "k_LR  (Rudder and interaction)",
-            "L_WL  (Rudder and interaction)",
+            "k_LR  (Rudder and interaction)  E = +0.750",
+            "X_vv''  (Rudder and interaction)  E = -0.150",
             "coefficient -10 %",
             "coefficient +10 %",
             "change of tactical diameter (%)",
@@ -314,18 +346,26 @@ mod tests {
             .filter(|n| n.has_tag_name("text"))
             .filter_map(|n| n.text().map(str::to_string))
             .collect();
-        for symbol in ["k_LR", "X_vv''", "L_WL"] {
+        for symbol in ["k_LR", "X_vv''"] {
             let label = format!("{symbol}  (Rudder and interaction)");
-            assert!(texts.contains(&label), "{label} missing: {texts:?}");
+            assert!(
+                texts.iter().any(|t| t.starts_with(&label)),
+                "{label} missing: {texts:?}"
+            );
         }
-        assert!(!texts.iter().any(|t| t.starts_with("bad")), "{texts:?}");
-        // Five bars (L_WL has one side) in the two colours, plus the legend's frame.
+        assert!(
+            !texts
+                .iter()
+                .any(|t| t.starts_with("bad") || t.starts_with("L_WL")),
+            "{texts:?}"
+        );
+        // Four bars in the two colours (no elasticity, no bars for L_WL and bad).
         let fills: Vec<&str> = document
             .descendants()
             .filter(|n| n.has_tag_name("polygon"))
             .filter_map(|n| n.attribute("fill"))
             .collect();
         let count = |color: Color| fills.iter().filter(|f| **f == color.hex()).count();
-        assert_eq!((count(MINUS_COLOR), count(PLUS_COLOR)), (3, 2), "{fills:?}");
+        assert_eq!((count(MINUS_COLOR), count(PLUS_COLOR)), (2, 2), "{fills:?}");
     }
 }

@@ -68,6 +68,10 @@ impl Layout {
     }
 }
 
+/// How far category names under an x axis are turned from the horizontal, so that
+/// long names side by side do not overlap.
+const X_CATEGORY_SLANT_DEG: f64 = 35.0;
+
 /// Sizes in pixels at the canvas's scale.
 struct Metrics {
     scale: f64,
@@ -278,8 +282,15 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         } else {
             2.0 * m.panel_title_px
         };
+        // Category names under the x axis are slanted: room for the widest.
+        let slanted_height = panel
+            .x
+            .categories
+            .iter()
+            .map(|(_, name)| text_width(name, m.tick_px) * X_CATEGORY_SLANT_DEG.to_radians().sin())
+            .fold(0.0, f64::max);
         let bottom_margin = if show_x_labels {
-            2.0 * m.tick_px + 2.2 * m.label_px
+            2.0 * m.tick_px + 2.2 * m.label_px + slanted_height
         } else {
             8.0 * s
         };

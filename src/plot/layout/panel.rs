@@ -1,7 +1,10 @@
 //! Drawing one laid-out panel: frame, grid, ticks, series, shapes, annotations and the
 //! legend, in pixel space.
 
-use super::{Metrics, PanelLayout, fitting_size, stroke, stroke_clipped, text, text_width};
+use super::{
+    Metrics, PanelLayout, X_CATEGORY_SLANT_DEG, fitting_size, stroke, stroke_clipped, text,
+    text_width,
+};
 use crate::plot::clip::{Rect, clip_polygon};
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Dash, LegendPosition, LineStyle, Panel};
@@ -23,7 +26,15 @@ pub(super) fn draw_panel(
         Some(step) => ticks_every(range[0], range[1], step, target),
         None => ticks(range[0], range[1], target),
     };
-    let x_ticks = axis_ticks(&panel.x, placed.x_range, targets.0);
+    let x_ticks = if panel.x.categories.is_empty() {
+        axis_ticks(&panel.x, placed.x_range, targets.0)
+    } else {
+        Ticks {
+            values: panel.x.categories.iter().map(|(v, _)| *v).collect(),
+            step: 1.0,
+            decimals: 0,
+        }
+    };
     let y_ticks = if panel.y.categories.is_empty() {
         axis_ticks(&panel.y, placed.y_range, targets.1)
     } else {
@@ -101,28 +112,7 @@ pub(super) fn draw_panel(
     // Frame, tick marks and labels.
     stroke(items, r.corners(), true, Color::AXIS, 1.2 * s, Dash::Solid);
     let tick_length = 5.0 * s;
-    for &v in &x_ticks.values {
-        let x = placed.to_px([v, 0.0])[0];
-        stroke(
-            items,
-            vec![[x, r.bottom], [x, r.bottom - tick_length]],
-            false,
-            Color::AXIS,
-            1.2 * s,
-            Dash::Solid,
-        );
-        if show_x_labels {
-            let label = format_tick(v, x_ticks.decimals);
-            text(
-                items,
-                &label,
-                [x, r.bottom + 1.3 * m.tick_px],
-                m.tick_px,
-                Anchor::Middle,
-                0.0,
-            );
-        }
-    }
+    draw_x_ticks(items, panel, placed, &x_ticks, show_x_labels, m);
     let mut widest = 0.0f64;
     for (v, label) in &y_labels {
         let y = placed.to_px([0.0, *v])[1];
@@ -176,6 +166,55 @@ pub(super) fn draw_panel(
         0.0,
     );
     draw_legend(items, panel, &r, m);
+}
+
+/// The x axis's tick marks, and its numbers or its slanted category names.
+fn draw_x_ticks(
+    items: &mut Vec<Item>,
+    panel: &Panel,
+    placed: &PanelLayout,
+    x_ticks: &Ticks,
+    show_x_labels: bool,
+    m: &Metrics,
+) {
+    let (r, s) = (placed.rect, m.scale);
+    let tick_length = 5.0 * s;
+    for &v in &x_ticks.values {
+        let x = placed.to_px([v, 0.0])[0];
+        stroke(
+            items,
+            vec![[x, r.bottom], [x, r.bottom - tick_length]],
+            false,
+            Color::AXIS,
+            1.2 * s,
+            Dash::Solid,
+        );
+        if show_x_labels && panel.x.categories.is_empty() {
+            let label = format_tick(v, x_ticks.decimals);
+            text(
+                items,
+                &label,
+                [x, r.bottom + 1.3 * m.tick_px],
+                m.tick_px,
+                Anchor::Middle,
+                0.0,
+            );
+        }
+    }
+    if show_x_labels {
+        // Category names end under their tick, slanted down to the left.
+        for (v, name) in &panel.x.categories {
+            let x = placed.to_px([*v, 0.0])[0];
+            text(
+                items,
+                name,
+                [x + 0.3 * m.tick_px, r.bottom + 1.0 * m.tick_px],
+                m.tick_px,
+                Anchor::End,
+                -X_CATEGORY_SLANT_DEG,
+            );
+        }
+    }
 }
 
 fn draw_arrow(
