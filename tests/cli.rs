@@ -521,7 +521,7 @@ mod sensitivity {
         // finished. In between the sweep must stop with one line and status 1.
         let mut interrupted = 0;
         for delay_ms in [150, 60, 300, 30, 600] {
-            let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_quadrant"))
+            let child = std::process::Command::new(env!("CARGO_BIN_EXE_quadrant"))
                 .args([
                     "sensitivity",
                     "--condition",
