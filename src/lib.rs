@@ -15,6 +15,7 @@ pub mod history_csv;
 pub mod machinery;
 pub mod maneuver;
 pub mod model;
+pub mod monte_carlo;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod roots;

@@ -3,6 +3,7 @@
 
 #[cfg(feature = "app")]
 mod gui;
+mod monte_carlo;
 #[cfg(feature = "plot")]
 mod plot;
 mod run;
@@ -44,8 +45,11 @@ enum Command {
     /// Simulate one maneuver and print its characteristics.
     Run(run::RunArgs),
     /// Perturb every coefficient by -p % and +p % and rank their effect on one
-    /// characteristic of a maneuver (CSV and a tornado chart).
+    /// characteristic of a maneuver (CSV and a tornado chart), or on all of them.
     Sensitivity(sensitivity::SensitivityArgs),
+    /// Draw every coefficient of the chosen groups around its value, simulate each
+    /// draw, and report the spread of the characteristics and the track.
+    Montecarlo(monte_carlo::MonteCarloArgs),
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
@@ -167,7 +171,7 @@ pub fn main() -> ExitCode {
     #[cfg(not(feature = "app"))]
     let Some(command) = cli.command else {
         eprintln!(
-            "error: give a command (validate, spp, run, sensitivity); this build has no desktop app (see --help)"
+            "error: give a command (validate, spp, run, sensitivity, montecarlo); this build has no desktop app (see --help)"
         );
         return ExitCode::from(2);
     };
@@ -176,6 +180,7 @@ pub fn main() -> ExitCode {
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
         Command::Sensitivity(args) => sensitivity::run(args),
+        Command::Montecarlo(args) => monte_carlo::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
         #[cfg(feature = "app")]

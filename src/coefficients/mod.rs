@@ -56,6 +56,28 @@ impl Group {
         Group::Turbine,
     ];
 
+    /// The name the command line uses, e.g. `hull_lifting` (`--groups`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Group::Approach => "approach",
+            Group::Dimensions => "dimensions",
+            Group::IdealFluid => "ideal_fluid",
+            Group::HullLifting => "hull_lifting",
+            Group::CrossFlow => "cross_flow",
+            Group::Resistance => "resistance",
+            Group::WakeThrustDeduction => "wake",
+            Group::Propeller => "propeller",
+            Group::RudderInteraction => "rudder",
+            Group::SteeringGear => "steering_gear",
+            Group::Turbine => "turbine",
+        }
+    }
+
+    /// The group named `key` ([`Group::key`]).
+    pub fn from_key(key: &str) -> Option<Group> {
+        Group::ALL.into_iter().find(|g| g.key() == key.trim())
+    }
+
     /// Heading for the slider panel, e.g. "Hull lifting".
     pub fn title(self) -> &'static str {
         match self {

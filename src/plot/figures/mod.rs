@@ -6,6 +6,7 @@
 pub mod cross_flow;
 pub mod heat_map;
 pub mod hull_forces;
+pub mod monte_carlo;
 pub mod propulsion;
 pub mod style;
 pub mod timeseries;

@@ -1,0 +1,322 @@
+//! `quadrant montecarlo`: every coefficient of the chosen groups drawn around its file
+//! value, each draw simulated, and the spread of every characteristic (mean, 5, 50 and
+//! 95 %), the rank correlation of each coefficient with each characteristic, the
+//! samples as CSV, and the tracks' envelope with histograms as a figure. The same
+//! seed gives byte-identical output.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use quadrant::atomic_write::write_atomically;
+use quadrant::characteristics::Characteristic;
+use quadrant::coefficients::Group;
+use quadrant::monte_carlo::{
+    Distribution, MonteCarlo, MonteCarloError, MonteCarloSetup, SPREAD_RANGE, monte_carlo,
+};
+
+#[derive(Debug, clap::Args)]
+pub struct MonteCarloArgs {
+    #[command(flatten)]
+    ship: ShipArgs,
+    /// Simulation condition: cprm, cprs or csrs.
+    #[arg(long, value_parser = parse_condition)]
+    condition: quadrant::condition::Condition,
+    /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees).
+    #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
+    maneuver: ManeuverArg,
+    /// Number of drawn ships.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    samples: u32,
+    /// Sigma (normal) or half-width (uniform), in % of each value (0 to 50).
+    #[arg(long, value_name = "P", value_parser = parse_spread, allow_hyphen_values = true)]
+    spread: f64,
+    /// normal or uniform.
+    #[arg(long, value_name = "D", default_value = "normal", value_parser = parse_distribution)]
+    distribution: Distribution,
+    /// The groups drawn, comma-separated: ideal_fluid, hull_lifting, cross_flow,
+    /// resistance, wake, propeller, rudder, steering_gear, turbine, dimensions,
+    /// approach. Default: all but dimensions and approach.
+    #[arg(long, value_name = "G,...", value_parser = parse_groups)]
+    groups: Option<Groups>,
+    /// Seed of the draws.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// A characteristic to draw as a histogram (repeatable; by `run --json` name).
+    /// Default: the first two of the maneuver.
+    #[arg(long, value_name = "NAME")]
+    histogram: Vec<String>,
+    /// One row per sample: its drawn coefficients and its characteristics.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Print JSON instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// The tracks' envelope and the histograms as PNG (needs the `plot` feature).
+    #[arg(long, value_name = "FILE")]
+    png: Option<PathBuf>,
+    /// ... and as SVG.
+    #[arg(long, value_name = "FILE")]
+    svg: Option<PathBuf>,
+    /// Canvas size of the figure in pixels.
+    #[cfg(feature = "plot")]
+    #[arg(long, value_name = "WxH", default_value = "1800x700", value_parser = quadrant::plot::export::parse_size)]
+    size: (u32, u32),
+}
+
+#[derive(Debug, Clone)]
+struct Groups(Vec<Group>);
+
+fn parse_spread(text: &str) -> Result<f64, String> {
+    let (lo, hi) = SPREAD_RANGE;
+    match text.trim().parse::<f64>() {
+        Ok(p) if (lo..=hi).contains(&p) => Ok(p),
+        _ => Err(format!("`{text}` is not a percentage from {lo} to {hi}")),
+    }
+}
+
+fn parse_distribution(text: &str) -> Result<Distribution, String> {
+    match text.trim() {
+        "normal" => Ok(Distribution::Normal),
+        "uniform" => Ok(Distribution::Uniform),
+        other => Err(format!(
+            "`{other}` is not a distribution; valid: normal, uniform"
+        )),
+    }
+}
+
+fn parse_groups(text: &str) -> Result<Groups, String> {
+    text.split(',')
+        .map(|name| {
+            Group::from_key(name).ok_or_else(|| {
+                let valid: Vec<&str> = Group::ALL.iter().map(|g| g.key()).collect();
+                format!(
+                    "`{}` is not a group; valid: {}",
+                    name.trim(),
+                    valid.join(", ")
+                )
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(Groups)
+}
+
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+pub fn run(args: MonteCarloArgs) -> Result<String, String> {
+    if !cfg!(feature = "plot") && (args.png.is_some() || args.svg.is_some()) {
+        return Err(
+            "this build has no plot engine: --png and --svg need the `plot` feature".into(),
+        );
+    }
+    let file = args.ship.load_file()?;
+    let setup = MonteCarloSetup {
+        condition: args.condition,
+        maneuver: args.maneuver.maneuver.clone(),
+        samples: args.samples as usize,
+        spread_percent: args.spread,
+        distribution: args.distribution,
+        groups: args
+            .groups
+            .clone()
+            .map_or_else(MonteCarloSetup::default_groups, |g| g.0),
+        seed: args.seed,
+    };
+    let offered = quadrant::characteristics::characteristics_of(&setup.maneuver);
+    let histograms: Vec<Characteristic> = if args.histogram.is_empty() {
+        offered.iter().take(2).copied().collect()
+    } else {
+        args.histogram
+            .iter()
+            .map(|name| {
+                quadrant::sensitivity::resolve_characteristic(&setup.maneuver, name)
+                    .map_err(|e| format!("--histogram: {e}"))
+            })
+            .collect::<Result<_, _>>()?
+    };
+    ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
+        .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
+    let bar = progress_bar();
+    let study = monte_carlo(
+        &file,
+        &setup,
+        &|_, total| {
+            bar.set_length(total as u64);
+            bar.inc(1);
+        },
+        &CANCEL,
+    );
+    bar.finish_and_clear();
+    let study = study.map_err(|e| match e {
+        MonteCarloError::Cancelled => "interrupted: the study stopped at Ctrl-C".to_string(),
+        other => format!("{}: {other}", args.maneuver.spec),
+    })?;
+    let context = format!("{}, {}, {}", file.name, args.condition, args.maneuver.spec);
+    if let Some(path) = &args.csv {
+        let bytes = samples_csv(&study)?;
+        write_atomically(path, &bytes)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    #[cfg(feature = "plot")]
+    if args.png.is_some() || args.svg.is_some() {
+        let figure = quadrant::plot::figures::monte_carlo::figure(&study, &histograms, &context);
+        quadrant::plot::export::write_figures(
+            &[figure],
+            args.size,
+            args.png.as_deref(),
+            args.svg.as_deref(),
+        )
+        .map_err(|e| e.to_string())?;
+    }
+    #[cfg(not(feature = "plot"))]
+    let _unused = &histograms;
+    if args.json {
+        super::to_json(&json(&study))
+    } else {
+        Ok(table(&study, &context))
+    }
+}
+
+fn progress_bar() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(0);
+    if let Ok(style) =
+        ProgressStyle::with_template("montecarlo {bar:40} {pos}/{len} runs, {elapsed}")
+    {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn cell(value: Option<f64>) -> String {
+    value.map_or(String::new(), |v| v.to_string())
+}
+
+/// One row per sample: its index, redraws, drawn values, characteristics and error.
+fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
+    let format_error = |e: csv::Error| format!("cannot format the CSV: {e}");
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["sample".to_string(), "redraws".to_string()];
+    header.extend(study.coefficients.iter().map(|c| c.key.clone()));
+    header.extend(study.characteristics.iter().map(|c| c.key().to_string()));
+    header.push("error".into());
+    writer.write_record(&header).map_err(format_error)?;
+    for (index, sample) in study.samples.iter().enumerate() {
+        let mut row = vec![index.to_string(), sample.redraws.to_string()];
+        row.extend(sample.values.iter().map(f64::to_string));
+        match &sample.outcome {
+            Ok(outcome) => {
+                row.extend(outcome.characteristics.iter().map(|v| cell(*v)));
+                row.push(String::new());
+            }
+            Err(e) => {
+                row.extend(study.characteristics.iter().map(|_| String::new()));
+                row.push(e.to_string());
+            }
+        }
+        writer.write_record(&row).map_err(format_error)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|e| format!("cannot format the CSV: {e}"))
+}
+
+/// The strongest rank correlations of each characteristic, at most this many.
+const STRONGEST: usize = 5;
+
+fn table(study: &MonteCarlo, context: &str) -> String {
+    let setup = &study.setup;
+    let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
+    let mut out = format!(
+        "{context}: {} samples of {} coefficients ({:?}, {} %, seed {}); {} redraws rejected by validation; {failed} samples failed\n",
+        study.samples.len(),
+        study.coefficients.len(),
+        setup.distribution,
+        setup.spread_percent,
+        setup.seed,
+        study.redraws()
+    );
+    out += &format!(
+        "  {:<42} {:>11} {:>11} {:>11} {:>11} {:>11} {:>7}\n",
+        "characteristic", "file values", "mean", "5 %", "50 %", "95 %", "reached"
+    );
+    let correlations = study.rank_correlations();
+    for (k, spread) in study.spreads().iter().enumerate() {
+        let c = study.characteristics[k];
+        let Some(s) = spread else {
+            out += &format!("  {:<42} no sample reaches it\n", c.label());
+            continue;
+        };
+        out += &format!(
+            "  {:<42} {:>11} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>7}\n",
+            c.label(),
+            s.nominal.map_or("-".to_string(), |v| format!("{v:.4}")),
+            s.mean,
+            s.p5,
+            s.p50,
+            s.p95,
+            s.count
+        );
+        let mut strongest: Vec<(usize, f64)> = correlations
+            .iter()
+            .enumerate()
+            .filter_map(|(i, row)| Some((i, row[k]?)))
+            .collect();
+        strongest.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+        let named: Vec<String> = strongest
+            .iter()
+            .take(STRONGEST)
+            .map(|(i, rho)| format!("{} {rho:+.2}", study.coefficients[*i].symbol))
+            .collect();
+        if !named.is_empty() {
+            out += &format!("      rank correlation: {}\n", named.join(", "));
+        }
+    }
+    out
+}
+
+fn json(study: &MonteCarlo) -> serde_json::Value {
+    let correlations = study.rank_correlations();
+    let characteristics: Vec<serde_json::Value> = study
+        .spreads()
+        .iter()
+        .enumerate()
+        .map(|(k, spread)| {
+            let c = study.characteristics[k];
+            let rank_correlation: serde_json::Map<String, serde_json::Value> = study
+                .coefficients
+                .iter()
+                .zip(&correlations)
+                .map(|(coefficient, row)| {
+                    (
+                        coefficient.key.clone(),
+                        row[k].map_or(serde_json::Value::Null, serde_json::Value::from),
+                    )
+                })
+                .collect();
+            match spread {
+                Some(s) => serde_json::json!({
+                    "key": c.key(), "nominal": s.nominal, "reached": s.count,
+                    "mean": s.mean, "p5": s.p5, "p50": s.p50, "p95": s.p95,
+                    "rank_correlation": rank_correlation,
+                }),
+                None => serde_json::json!({"key": c.key(), "reached": 0}),
+            }
+        })
+        .collect();
+    serde_json::json!({
+        "samples": study.samples.len(),
+        "spread_percent": study.setup.spread_percent,
+        "distribution": format!("{:?}", study.setup.distribution).to_lowercase(),
+        "seed": study.setup.seed,
+        "redraws": study.redraws(),
+        "failed": study.samples.iter().filter(|s| s.outcome.is_err()).count(),
+        "coefficients": study.coefficients.iter().map(|c| c.key.clone()).collect::<Vec<_>>(),
+        "characteristics": characteristics,
+    })
+}

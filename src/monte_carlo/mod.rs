@@ -1,0 +1,363 @@
+//! Monte Carlo: how uncertainties of the coefficients combine. Every coefficient of
+//! the chosen groups is drawn independently around its file value (normal with sigma,
+//! or uniform with half-width, P % of the value), each drawn ship is simulated (in
+//! parallel), and the spread of every characteristic and of the track is reported
+//! ([`statistics`]).
+//!
+//! - A draw that the ship file's validation rejects is drawn again, and the redraws
+//!   are counted; after [`MAX_REDRAWS`] the sample fails with the reason.
+//! - A coefficient whose value is 0 has no relative spread and stays 0.
+//! - Sample i draws from its own ChaCha8 stream seeded by the seed and i, so the same
+//!   seed gives the same samples in any order of the parallel runs, and the output
+//!   is byte-identical.
+
+pub mod statistics;
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use rand::SeedableRng;
+use rand::rngs::ChaCha8Rng;
+use rand_distr::{Distribution as _, Normal, Uniform};
+use rayon::prelude::*;
+use thiserror::Error;
+
+use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
+use crate::coefficients::{Coefficient, Group, catalogue};
+use crate::condition::Condition;
+use crate::maneuver::{Maneuver, ManeuverRun, RunSetup, simulate};
+use crate::model::ship::Ship;
+use crate::ship::file::ShipFile;
+use crate::ship::validate::validate;
+use crate::simulation::history::{Component, History};
+
+/// Draws of one sample that validation may reject before the sample fails.
+pub const MAX_REDRAWS: usize = 1000;
+/// The spreads accepted, in % of each value.
+pub const SPREAD_RANGE: (f64, f64) = (0.0, 50.0);
+/// The most samples of one study.
+pub const MAX_SAMPLES: usize = 100_000;
+/// The interval of the track positions kept for the envelope.
+pub const TRACK_INTERVAL_S: f64 = 5.0;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Distribution {
+    /// Normal, sigma = P % of the value.
+    Normal,
+    /// Uniform on value (1 +- P/100).
+    Uniform,
+}
+
+/// What to draw and run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MonteCarloSetup {
+    pub condition: Condition,
+    pub maneuver: Maneuver,
+    pub samples: usize,
+    /// P: sigma or half-width in % of each value.
+    pub spread_percent: f64,
+    pub distribution: Distribution,
+    /// The groups whose coefficients are drawn.
+    pub groups: Vec<Group>,
+    pub seed: u64,
+}
+
+impl MonteCarloSetup {
+    /// The groups drawn unless told otherwise: every hydrodynamic and machinery group,
+    /// not the approach speed and the main dimensions (they change the ship or the
+    /// maneuver rather than the coefficients).
+    pub fn default_groups() -> Vec<Group> {
+        Group::ALL
+            .into_iter()
+            .filter(|g| !matches!(g, Group::Approach | Group::Dimensions))
+            .collect()
+    }
+}
+
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum MonteCarloError {
+    #[error("the spread must be a percentage from 0 to 50, not {0}")]
+    InvalidSpread(f64),
+    #[error("the number of samples must be from 1 to {MAX_SAMPLES}, not {0}")]
+    InvalidSamples(usize),
+    #[error("no coefficient to draw: the chosen groups are empty")]
+    NoGroups,
+    #[error("the unperturbed ship is invalid: {0}")]
+    InvalidShip(String),
+    #[error("the nominal run fails: {0}")]
+    NominalRun(String),
+    #[error("the study was cancelled")]
+    Cancelled,
+}
+
+/// Why one sample has no run.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SampleFailure {
+    #[error("no valid draw in {MAX_REDRAWS} tries: {0}")]
+    NoValidDraw(String),
+    #[error("{0}")]
+    Run(String),
+}
+
+/// One sample: the drawn values, the redraws it took, and its run's characteristics
+/// and track, or why it failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// In the order of [`MonteCarlo::coefficients`].
+    pub values: Vec<f64>,
+    pub redraws: usize,
+    pub outcome: Result<Outcome, SampleFailure>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// In the order of [`MonteCarlo::characteristics`].
+    pub characteristics: Vec<Option<f64>>,
+    /// (x0, y0) at the times of [`MonteCarlo::times`], while the run lasts.
+    pub track: Vec<[f64; 2]>,
+}
+
+/// A drawn coefficient: its key, symbol, group and file value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drawn {
+    pub key: String,
+    pub symbol: String,
+    pub group: Group,
+    pub nominal: f64,
+}
+
+/// A finished study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MonteCarlo {
+    pub ship_name: String,
+    pub setup: MonteCarloSetup,
+    pub coefficients: Vec<Drawn>,
+    pub characteristics: Vec<Characteristic>,
+    /// The run with the file's values.
+    pub nominal: Outcome,
+    /// The times of the tracks: every [`TRACK_INTERVAL_S`] over the nominal run.
+    pub times: Vec<f64>,
+    pub samples: Vec<Sample>,
+}
+
+impl MonteCarlo {
+    /// Redraws over all samples.
+    pub fn redraws(&self) -> usize {
+        self.samples.iter().map(|s| s.redraws).sum()
+    }
+}
+
+/// Positions at `times` while the history lasts.
+fn track(history: &History, times: &[f64]) -> Vec<[f64; 2]> {
+    times
+        .iter()
+        .map_while(|&t| {
+            Some([
+                history.value_at(Component::X0, t)?,
+                history.value_at(Component::Y0, t)?,
+            ])
+        })
+        .collect()
+}
+
+fn run(file: &ShipFile, setup: &MonteCarloSetup) -> Result<ManeuverRun, String> {
+    let ship = Ship::from_file(file);
+    let run_setup = RunSetup::new(&ship, setup.condition, setup.maneuver.clone());
+    simulate(&ship, &run_setup).map_err(|e| e.to_string())
+}
+
+fn outcome(run: &ManeuverRun, offered: &[Characteristic], times: &[f64]) -> Outcome {
+    let values = Characteristics::of(run);
+    Outcome {
+        characteristics: offered
+            .iter()
+            .map(|c| values.get(*c).filter(|v| v.is_finite()))
+            .collect(),
+        track: track(&run.history, times),
+    }
+}
+
+/// The seed of sample `index`: SplitMix64 of the study's seed and the index, so that
+/// neighbouring samples get unrelated streams.
+fn sample_seed(seed: u64, index: usize) -> u64 {
+    let mut z = seed ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// One draw of every coefficient in `drawn` around its file value.
+fn draw(
+    rng: &mut ChaCha8Rng,
+    coefficients: &[&Coefficient],
+    file: &ShipFile,
+    setup: &MonteCarloSetup,
+) -> Vec<f64> {
+    let p = setup.spread_percent / 100.0;
+    coefficients
+        .iter()
+        .map(|c| {
+            let value = c.get(file);
+            let factor = match setup.distribution {
+                Distribution::Normal => Normal::new(1.0, p).map_or(1.0, |d| d.sample(rng)),
+                Distribution::Uniform => {
+                    Uniform::new_inclusive(1.0 - p, 1.0 + p).map_or(1.0, |d| d.sample(rng))
+                }
+            };
+            value * factor
+        })
+        .collect()
+}
+
+/// Runs the study: the nominal run, then the samples in parallel. `progress(done,
+/// total)` is called after each run; once `cancel` is set no further sample starts.
+pub fn monte_carlo(
+    file: &ShipFile,
+    setup: &MonteCarloSetup,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    cancel: &AtomicBool,
+) -> Result<MonteCarlo, MonteCarloError> {
+    let spread = setup.spread_percent;
+    if !(spread >= SPREAD_RANGE.0 && spread <= SPREAD_RANGE.1) {
+        return Err(MonteCarloError::InvalidSpread(spread));
+    }
+    if !(1..=MAX_SAMPLES).contains(&setup.samples) {
+        return Err(MonteCarloError::InvalidSamples(setup.samples));
+    }
+    if let Err(violations) = validate(file) {
+        let first = violations.first().map(ToString::to_string);
+        return Err(MonteCarloError::InvalidShip(first.unwrap_or_default()));
+    }
+    let all = catalogue(file);
+    let chosen: Vec<&Coefficient> = all
+        .iter()
+        .filter(|c| setup.groups.contains(&c.group))
+        .collect();
+    if chosen.is_empty() {
+        return Err(MonteCarloError::NoGroups);
+    }
+    let offered = characteristics_of(&setup.maneuver);
+    let nominal_run = run(file, setup).map_err(MonteCarloError::NominalRun)?;
+    let end_s = nominal_run.history.duration_s();
+    let times: Vec<f64> = (0..)
+        .map(|k| f64::from(k) * TRACK_INTERVAL_S)
+        .take_while(|t| *t <= end_s)
+        .collect();
+    let nominal = outcome(&nominal_run, &offered, &times);
+    let total = setup.samples + 1;
+    progress(1, total);
+    let done = AtomicUsize::new(1);
+    let samples: Vec<Option<Sample>> = (0..setup.samples)
+        .into_par_iter()
+        .map(|index| {
+            if cancel.load(Ordering::Relaxed) {
+                return None;
+            }
+            let mut rng = ChaCha8Rng::seed_from_u64(sample_seed(setup.seed, index));
+            let mut redraws = 0;
+            let sample = loop {
+                let values = draw(&mut rng, &chosen, file, setup);
+                let mut drawn = file.clone();
+                for (c, v) in chosen.iter().zip(&values) {
+                    c.set(&mut drawn, *v);
+                }
+                match validate(&drawn) {
+                    Ok(()) => {
+                        let outcome = run(&drawn, setup)
+                            .map(|r| outcome(&r, &offered, &times))
+                            .map_err(SampleFailure::Run);
+                        break Sample {
+                            values,
+                            redraws,
+                            outcome,
+                        };
+                    }
+                    Err(violations) if redraws + 1 >= MAX_REDRAWS => {
+                        let first = violations.first().map(ToString::to_string);
+                        break Sample {
+                            values,
+                            redraws,
+                            outcome: Err(SampleFailure::NoValidDraw(first.unwrap_or_default())),
+                        };
+                    }
+                    Err(_) => redraws += 1,
+                }
+            };
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+            Some(sample)
+        })
+        .collect();
+    if cancel.load(Ordering::Relaxed) {
+        return Err(MonteCarloError::Cancelled);
+    }
+    Ok(MonteCarlo {
+        ship_name: file.name.clone(),
+        setup: setup.clone(),
+        coefficients: chosen
+            .iter()
+            .map(|c| Drawn {
+                key: c.key.clone(),
+                symbol: c.symbol.clone(),
+                group: c.group,
+                nominal: c.get(file),
+            })
+            .collect(),
+        characteristics: offered,
+        nominal,
+        times,
+        samples: samples.into_iter().flatten().collect(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sample_seeds_differ_and_repeat() {
+        assert_eq!(sample_seed(7, 3), sample_seed(7, 3));
+        assert_ne!(sample_seed(7, 3), sample_seed(7, 4));
+        assert_ne!(sample_seed(7, 3), sample_seed(8, 3));
+    }
+
+    #[test]
+    fn draws_scatter_by_the_spread() {
+        let file = match crate::ship::io::bundled_tanker() {
+            Ok(f) => f,
+            Err(e) => panic!("{e}"),
+        };
+        let all = catalogue(&file);
+        let k_lr: Vec<&Coefficient> = all.iter().filter(|c| c.key == "rudder.k_LR").collect();
+        let setup = MonteCarloSetup {
+            condition: Condition::Csrs,
+            maneuver: Maneuver::parse("turning:-35").unwrap_or_else(|e| panic!("{e}")),
+            samples: 1,
+            spread_percent: 10.0,
+            distribution: Distribution::Uniform,
+            groups: MonteCarloSetup::default_groups(),
+            seed: 1,
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(42);
+        let draws: Vec<f64> = (0..4000)
+            .map(|_| draw(&mut rng, &k_lr, &file, &setup)[0] / file.rudder.k_LR)
+            .collect();
+        // Uniform on 0.9..1.1: mean 1, standard deviation 0.2 / sqrt(12).
+        let mean = draws.iter().sum::<f64>() / draws.len() as f64;
+        let sd =
+            (draws.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / draws.len() as f64).sqrt();
+        assert!(draws.iter().all(|d| (0.9..=1.1).contains(d)));
+        assert!((mean - 1.0).abs() < 0.003, "{mean}");
+        assert!((sd - 0.2 / 12f64.sqrt()).abs() < 0.003, "{sd}");
+        let normal = MonteCarloSetup {
+            distribution: Distribution::Normal,
+            ..setup
+        };
+        let draws: Vec<f64> = (0..4000)
+            .map(|_| draw(&mut rng, &k_lr, &file, &normal)[0] / file.rudder.k_LR)
+            .collect();
+        let mean = draws.iter().sum::<f64>() / draws.len() as f64;
+        let sd =
+            (draws.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / draws.len() as f64).sqrt();
+        assert!((mean - 1.0).abs() < 0.006, "{mean}");
+        assert!((sd - 0.1).abs() < 0.005, "{sd}");
+    }
+}

@@ -1,0 +1,164 @@
+//! The figure of a Monte Carlo study ([`crate::monte_carlo`]): the envelope of the
+//! tracks (the 5-95 % band across the median track, the median and the nominal
+//! track) and a histogram of each chosen characteristic with its nominal value and
+//! its 5 and 95 % percentiles.
+
+use crate::characteristics::Characteristic;
+use crate::monte_carlo::MonteCarlo;
+use crate::monte_carlo::statistics::percentile;
+use crate::plot::color::Color;
+use crate::plot::figure::{Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
+
+use super::style;
+
+/// Bins of a histogram.
+pub const BINS: usize = 20;
+const BAND: Color = Color::SERIES[0].with_alpha(70);
+const MEDIAN: Color = Color::SERIES[0];
+const NOMINAL: Color = Color::BLACK;
+
+/// The track panel: y0 across, x0 up, as the trajectory figure.
+fn envelope_panel(study: &MonteCarlo) -> Panel {
+    let envelope = study.envelope();
+    let mut panel = Panel::new(
+        format!(
+            "Tracks of {} samples: 5-95 % band across the median",
+            study.samples.len()
+        ),
+        Axis::new("y0 (m)"),
+        Axis::new("x0 (m)"),
+    );
+    panel.equal_scale = true;
+    let swap = |p: &[f64; 2]| [p[1], p[0]];
+    let mut band: Vec<[f64; 2]> = envelope.low.iter().map(swap).collect();
+    band.extend(envelope.high.iter().rev().map(swap));
+    if band.len() >= 3 {
+        panel.shapes.push(Shape {
+            points: band,
+            fill: BAND,
+            outline: None,
+        });
+    }
+    panel.series.push(Series {
+        label: "5-95 % band".into(),
+        points: Vec::new(),
+        style: LineStyle {
+            width: 10.0,
+            ..LineStyle::solid(BAND)
+        },
+    });
+    panel.series.push(Series {
+        label: "median".into(),
+        points: envelope.median.iter().map(swap).collect(),
+        style: LineStyle {
+            width: style::RUN_WIDTH,
+            ..LineStyle::solid(MEDIAN)
+        },
+    });
+    panel.series.push(Series {
+        label: "file values".into(),
+        points: study.nominal.track.iter().map(swap).collect(),
+        style: LineStyle {
+            width: style::RUN_WIDTH,
+            ..LineStyle::dashed(NOMINAL, Dash::LongDash)
+        },
+    });
+    panel.legend = LegendPosition::TopLeft;
+    panel
+}
+
+/// The histogram of `characteristic`, or None if no sample reaches it.
+fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option<Panel> {
+    let index = study
+        .characteristics
+        .iter()
+        .position(|c| *c == characteristic)?;
+    let mut values: Vec<f64> = study
+        .samples
+        .iter()
+        .filter_map(|s| {
+            s.outcome
+                .as_ref()
+                .ok()?
+                .characteristics
+                .get(index)
+                .copied()
+                .flatten()
+        })
+        .collect();
+    values.sort_by(f64::total_cmp);
+    let (low, high) = (*values.first()?, *values.last()?);
+    let width = if high > low {
+        (high - low) / BINS as f64
+    } else {
+        1.0
+    };
+    let mut counts = [0usize; BINS];
+    for v in &values {
+        let bin = (((v - low) / width) as usize).min(BINS - 1);
+        counts[bin] += 1;
+    }
+    let mut panel = Panel::new(
+        format!("{} of {} samples", characteristic.title(), values.len()),
+        Axis::new(characteristic.label()),
+        Axis::new("samples"),
+    );
+    for (bin, count) in counts.iter().enumerate() {
+        let x0 = low + bin as f64 * width;
+        let y = *count as f64;
+        panel.shapes.push(Shape {
+            points: vec![[x0, 0.0], [x0 + width, 0.0], [x0 + width, y], [x0, y]],
+            fill: MEDIAN.with_alpha(160),
+            outline: None,
+        });
+    }
+    let top = counts.iter().copied().max().unwrap_or(1) as f64;
+    for (label, x, dash) in [
+        ("5 %", percentile(&values, 5.0), Dash::Dotted),
+        ("95 %", percentile(&values, 95.0), Dash::Dotted),
+        (
+            "file values",
+            study.nominal.characteristics.get(index).copied().flatten(),
+            Dash::Solid,
+        ),
+    ] {
+        if let Some(x) = x {
+            let mut line = style::vertical_line(x, 0.0, 1.05 * top);
+            line.label = label.into();
+            line.style = LineStyle::dashed(NOMINAL, dash);
+            panel.series.push(line);
+        }
+    }
+    panel.legend = LegendPosition::TopRight;
+    Some(panel)
+}
+
+/// The envelope beside the histograms of `characteristics`; `context` names the ship,
+/// condition and maneuver.
+pub fn figure(study: &MonteCarlo, characteristics: &[Characteristic], context: &str) -> Figure {
+    let mut panels = vec![envelope_panel(study)];
+    panels.extend(
+        characteristics
+            .iter()
+            .filter_map(|c| histogram_panel(study, *c)),
+    );
+    let setup = &study.setup;
+    let spread = match setup.distribution {
+        crate::monte_carlo::Distribution::Normal => {
+            format!("normal, sigma {} %", setup.spread_percent)
+        }
+        crate::monte_carlo::Distribution::Uniform => {
+            format!("uniform, ±{} %", setup.spread_percent)
+        }
+    };
+    let columns = panels.len().min(3);
+    Figure::new(
+        format!(
+            "Monte Carlo, {} coefficients drawn ({spread}, seed {}): {context}",
+            study.coefficients.len(),
+            setup.seed
+        ),
+        columns,
+        panels,
+    )
+}
