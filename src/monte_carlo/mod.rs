@@ -36,7 +36,8 @@ pub const MAX_REDRAWS: usize = 1000;
 pub const SPREAD_RANGE: (f64, f64) = (0.0, 50.0);
 /// The most samples of one study.
 pub const MAX_SAMPLES: usize = 100_000;
-/// The interval of the track positions kept for the envelope.
+/// The interval of the track positions kept for the envelope (over the nominal run's
+/// first full turn at most).
 pub const TRACK_INTERVAL_S: f64 = 5.0;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -134,7 +135,8 @@ pub struct MonteCarlo {
     pub characteristics: Vec<Characteristic>,
     /// The run with the file's values.
     pub nominal: Outcome,
-    /// The times of the tracks: every [`TRACK_INTERVAL_S`] over the nominal run.
+    /// The times of the tracks: every [`TRACK_INTERVAL_S`] over the nominal run, up to
+    /// its first full turn.
     pub times: Vec<f64>,
     pub samples: Vec<Sample>,
 }
@@ -237,10 +239,20 @@ pub fn monte_carlo(
     }
     let offered = characteristics_of(&setup.maneuver);
     let nominal_run = run(file, setup).map_err(MonteCarloError::NominalRun)?;
-    let end_s = nominal_run.history.duration_s();
+    let history = &nominal_run.history;
+    let end_s = history.duration_s();
+    // A turn's samples drift apart in phase circle by circle, and positions at one
+    // time then scatter round the whole circle: the envelope stops after one full turn
+    // of the nominal run.
+    let heading_0 = history.value_at(Component::Psi, 0.0).unwrap_or(0.0);
     let times: Vec<f64> = (0..)
         .map(|k| f64::from(k) * TRACK_INTERVAL_S)
-        .take_while(|t| *t <= end_s)
+        .take_while(|t| {
+            *t <= end_s
+                && history
+                    .value_at(Component::Psi, *t)
+                    .is_some_and(|psi| (psi - heading_0).abs() <= std::f64::consts::TAU)
+        })
         .collect();
     let nominal = outcome(&nominal_run, &offered, &times);
     let total = setup.samples + 1;
