@@ -13,7 +13,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
 use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
-use quadrant::characteristics::Characteristics;
+use quadrant::characteristics::{Characteristic, Characteristics};
 use quadrant::maneuver::Maneuver;
 
 fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
@@ -430,4 +430,48 @@ fn the_whole_run_switch_draws_a_turn_past_720_deg() {
     let (title, drawn_to) = end_of_track(harness.state_mut());
     assert!(title.ends_with(" s and at the end)"), "{title}");
     assert_eq!(drawn_to, run_end);
+}
+
+#[test]
+fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs() {
+    let mut harness = harness("turning:-35", View::Sensitivity);
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(1);
+    // The Cancel button appears while the sweep runs; the sweep stops at the runs in
+    // flight and says so.
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(1);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let view = harness.state().sensitivity();
+    assert!(view.sweep.is_none());
+    assert_eq!(view.problem.as_deref(), Some("the sweep was cancelled"));
+    // A whole sweep, then the advance instead of the tactical diameter: re-ranked from
+    // the same runs.
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let by_diameter = harness.state().sensitivity().sweep.clone().unwrap();
+    harness
+        .state_mut()
+        .sensitivity_mut()
+        .choose(Characteristic::Advance);
+    harness.run_steps(2);
+    let by_advance = harness.state().sensitivity().sweep.clone().unwrap();
+    assert_eq!(by_advance.characteristic, Characteristic::Advance);
+    assert!(!harness.state().sensitivity().is_running());
+    // The same perturbed values, other characteristic values.
+    let k_lr = |s: &quadrant::sensitivity::Sweep| {
+        s.rows
+            .iter()
+            .find(|r| r.key == "rudder.k_LR")
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(
+        k_lr(&by_diameter).plus.coefficient_value,
+        k_lr(&by_advance).plus.coefficient_value
+    );
+    assert_ne!(by_diameter.base, by_advance.base);
 }
