@@ -7,6 +7,7 @@
 #[cfg(feature = "app")]
 pub mod app;
 pub mod atomic_write;
+pub mod body_frame;
 pub mod characteristics;
 pub mod coefficients;
 pub mod condition;
@@ -15,6 +16,7 @@ pub mod history_csv;
 pub mod machinery;
 pub mod maneuver;
 pub mod model;
+pub mod playback;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod roots;

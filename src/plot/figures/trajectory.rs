@@ -4,6 +4,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use crate::body_frame::{body_to_drawing, place};
 use crate::model::ship::Ship;
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
@@ -64,10 +65,10 @@ impl HullOutline {
     /// The outline placed with midship at (x0, y0) and heading psi, Eqs. (1)-(2), in
     /// plot coordinates [y0, x0] (y0 to the right, x0 up).
     pub fn placed(&self, x0_m: f64, y0_m: f64, psi_rad: f64) -> Vec<[f64; 2]> {
-        let (sin, cos) = psi_rad.sin_cos();
+        let frame = body_to_drawing(x0_m, y0_m, psi_rad);
         self.body_polygon()
             .into_iter()
-            .map(|[x, y]| [y0_m + x * sin + y * cos, x0_m + x * cos - y * sin])
+            .map(|point| place(&frame, point))
             .collect()
     }
 }
