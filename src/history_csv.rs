@@ -1,12 +1,13 @@
 //! The time history of a run as CSV: the state in the paper's units, then the force
-//! breakdown by mechanism (kN and kN m).
+//! breakdown by mechanism (kN and kN m), then the pivot point.
+//!
+//! Each mechanism's centre of action follows from its columns as x = N / Y from
+//! midship (N_M_kNm / Y_M_kN, in metres); see [`crate::playback::centre_of_action`].
 
 use crate::model::Force3;
+use crate::playback::{Mechanism, pivot_point_m};
 use crate::simulation::history::History;
 use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
-
-/// The mechanisms of the breakdown, by their subscripts in Eqs. (12)-(14).
-const MECHANISMS: [&str; 6] = ["I", "HL", "HC", "RT", "P", "R"];
 
 pub fn header() -> Vec<String> {
     let mut columns: Vec<String> = [
@@ -29,14 +30,19 @@ pub fn header() -> Vec<String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for m in MECHANISMS {
+    for m in Mechanism::ALL.map(Mechanism::subscript) {
         columns.extend([
             format!("X_{m}_kN"),
             format!("Y_{m}_kN"),
             format!("N_{m}_kNm"),
         ]);
     }
-    columns.extend(["X_kN".into(), "Y_kN".into(), "N_kNm".into()]);
+    columns.extend([
+        "X_kN".into(),
+        "Y_kN".into(),
+        "N_kNm".into(),
+        "pivot_x_m".into(),
+    ]);
     columns
 }
 
@@ -76,7 +82,10 @@ pub fn to_csv(history: &History) -> Result<Vec<u8>, csv::Error> {
         for part in parts {
             row.extend([part.x_n * 1e-3, part.y_n * 1e-3, part.n_n_m * 1e-3]);
         }
-        // An empty cell where a value does not apply (steam under RPM control).
+        // x_p = -v / r, empty below |r| = 0.01 deg/s.
+        row.push(pivot_point_m(s).unwrap_or(f64::NAN));
+        // An empty cell where a value does not apply (steam under RPM control, the
+        // pivot point of a ship not turning).
         writer.write_record(row.iter().map(|v| {
             if v.is_finite() {
                 v.to_string()

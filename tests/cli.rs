@@ -123,6 +123,16 @@ fn run_writes_the_time_history_csv() {
     }
     let last = text.lines().last().unwrap();
     assert!(last.starts_with("100,"), "{last}");
+    // The pivot point is last: empty at t = 0 (no yaw), -v / r once the ship turns.
+    assert!(header.ends_with(",X_kN,Y_kN,N_kNm,pivot_x_m"), "{header}");
+    let cells = |line: &str| -> Vec<String> { line.split(',').map(str::to_string).collect() };
+    let first = cells(text.lines().nth(1).unwrap());
+    assert_eq!(first.last().map(String::as_str), Some(""));
+    let row = cells(last);
+    let (v, r_deg_s): (f64, f64) = (row[5].parse().unwrap(), row[6].parse().unwrap());
+    let pivot: f64 = row.last().unwrap().parse().unwrap();
+    assert!(r_deg_s.abs() >= 0.01);
+    assert!((pivot + v / r_deg_s.to_radians()).abs() < 1e-6 * pivot.abs().max(1.0));
     // 15 kn at the start, rudder moving to starboard at 2.32 deg/s.
     let second: Vec<&str> = text.lines().nth(2).unwrap().split(',').collect();
     assert!((second[9].parse::<f64>().unwrap() - 15.0).abs() < 0.01);
