@@ -367,6 +367,45 @@ mod plot {
     }
 
     #[test]
+    fn force_history_of_two_runs_as_png_and_svg() {
+        let dir = tempfile::tempdir().unwrap();
+        let png = dir.path().join("forces.png");
+        let svg = dir.path().join("forces.svg");
+        let (code, _, stderr) = output(&[
+            "plot",
+            "--figure",
+            "force-history",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "zigzag:20/20",
+            "--maneuver",
+            "crashback:0",
+            "--png",
+            png.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+            "--size",
+            "1000x700",
+        ]);
+        assert_eq!(code, 0, "{stderr}");
+        assert_eq!(png_size(&png), (1000, 700));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        for label in [
+            "Sway force: zigzag:20/20 (CSRS)",
+            "Yaw moment: crashback:0 (CSRS)",
+            "Hull lifting",
+            "N (MN m)",
+        ] {
+            assert!(text.contains(label), "{label} missing");
+        }
+        assert_one_line_error(
+            &["plot", "--figure", "force-history", "--png", "x.png"],
+            "--maneuver",
+        );
+    }
+
+    #[test]
     fn plot_errors_are_one_line() {
         assert_one_line_error(
             &["plot", "--figure", "fig99", "--png", "x.png"],

@@ -182,6 +182,12 @@ fn time_histories_of_two_zigzags() {
 }
 
 #[test]
+fn force_history_of_the_zigzag() {
+    let runs = runs(&["zigzag:20/20"]);
+    check("force_history", &figure(FigureName::ForceHistory, &runs));
+}
+
+#[test]
 fn the_comparison_catches_a_missing_curve() {
     // Drop the total curve from Fig. 5: the snapshot must fail. (Not while blessing,
     // which would write the broken figure as the golden.)

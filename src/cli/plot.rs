@@ -10,7 +10,7 @@ use quadrant::plot::figures::{FigureName, LabelledRun, build};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
-    /// fig5, fig6, fig7, fig8, fig9, fig10, trajectory or timeseries.
+    /// fig5, fig6, fig7, fig8, fig9, fig10, trajectory, timeseries or force-history.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<FigureName>())]
     figure: FigureName,
     #[command(flatten)]
@@ -18,7 +18,8 @@ pub struct PlotArgs {
     /// Condition of the runs: cprm, cprs or csrs (default csrs).
     #[arg(long, value_parser = parse_condition)]
     condition: Option<Condition>,
-    /// A run to draw (trajectory, timeseries); repeat to overlay several.
+    /// A run to draw (trajectory, timeseries, force-history); repeat to overlay
+    /// several (force-history: a column each).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Vec<ManeuverArg>,
     /// Fixed duration of every run in seconds (e.g. to compare a turn with crashbacks).

@@ -1,9 +1,10 @@
 //! The paper's figures, built from a ship's current coefficients and from runs:
 //! the force breakdowns of Figs. 5-10 (from [`crate::force_curves`]), trajectories
 //! as in Figs. 14, 16, 20, 22 and time histories as in Figs. 11, 13, 15; and the
-//! tornado chart of a coefficient sensitivity sweep.
+//! tornado chart of a coefficient sensitivity sweep; the force breakdown over time.
 
 pub mod cross_flow;
+pub mod force_history;
 pub mod hull_forces;
 pub mod propulsion;
 pub mod style;
@@ -56,10 +57,11 @@ pub enum FigureName {
     Fig10,
     Trajectory,
     Timeseries,
+    ForceHistory,
 }
 
 impl FigureName {
-    pub const ALL: [FigureName; 8] = [
+    pub const ALL: [FigureName; 9] = [
         FigureName::Fig5,
         FigureName::Fig6,
         FigureName::Fig7,
@@ -68,6 +70,7 @@ impl FigureName {
         FigureName::Fig10,
         FigureName::Trajectory,
         FigureName::Timeseries,
+        FigureName::ForceHistory,
     ];
 
     /// The name as the command line writes it.
@@ -81,17 +84,21 @@ impl FigureName {
             FigureName::Fig10 => "fig10",
             FigureName::Trajectory => "trajectory",
             FigureName::Timeseries => "timeseries",
+            FigureName::ForceHistory => "force-history",
         }
     }
 
     /// All names, in order.
-    pub fn names() -> [&'static str; 8] {
+    pub fn names() -> [&'static str; 9] {
         Self::ALL.map(Self::name)
     }
 
     /// Whether the figure is drawn from runs (the others from the ship alone).
     pub fn uses_runs(self) -> bool {
-        matches!(self, FigureName::Trajectory | FigureName::Timeseries)
+        matches!(
+            self,
+            FigureName::Trajectory | FigureName::Timeseries | FigureName::ForceHistory
+        )
     }
 }
 
@@ -128,6 +135,7 @@ pub fn build(name: FigureName, ship: &Ship, runs: &[LabelledRun]) -> Figure {
         FigureName::Fig10 => propulsion::fig10(ship),
         FigureName::Trajectory => trajectory::figure(runs, HullOutline::of_ship(ship)),
         FigureName::Timeseries => timeseries::figure(runs),
+        FigureName::ForceHistory => force_history::figure(runs, None),
     }
 }
 
@@ -156,7 +164,7 @@ mod tests {
         }
         assert_eq!(
             FigureName::names().join(" "),
-            "fig5 fig6 fig7 fig8 fig9 fig10 trajectory timeseries"
+            "fig5 fig6 fig7 fig8 fig9 fig10 trajectory timeseries force-history"
         );
         assert!(FigureName::Trajectory.uses_runs());
         assert!(!FigureName::Fig9.uses_runs());
@@ -166,7 +174,7 @@ mod tests {
     fn every_figure_builds_without_runs() {
         let ship = test_support::tanker();
         // (panels, series per panel) of each figure.
-        let expected: [(FigureName, usize, usize); 8] = [
+        let expected: [(FigureName, usize, usize); 9] = [
             (FigureName::Fig5, 2, 4),
             (FigureName::Fig6, 2, 4),
             (FigureName::Fig7, 2, 5),
@@ -177,6 +185,7 @@ mod tests {
             (FigureName::Fig10, 1, 3),
             (FigureName::Trajectory, 1, 0),
             (FigureName::Timeseries, 6, 0),
+            (FigureName::ForceHistory, 3, 0),
         ];
         for (name, panels, series) in expected {
             let figure = build(name, &ship, &[]);

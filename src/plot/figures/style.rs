@@ -1,6 +1,7 @@
 //! Line styles shared by the figure builders: the paper's black-ink conventions of
 //! Figs. 5-10 and the thin reference lines drawn behind the curves.
 
+use crate::playback::Mechanism;
 use crate::plot::color::Color;
 use crate::plot::figure::{Dash, LineStyle, Series};
 
@@ -109,3 +110,39 @@ pub fn y_extent<'a>(series: impl IntoIterator<Item = &'a Series>) -> Option<[f64
             Some([lo, hi]) => Some([lo.min(y), hi.max(y)]),
         })
 }
+
+/// The line of a mechanism in the force-history and playback figures: the dashes of
+/// the Fig. 5-7 legend (ideal fluid long-dashed, lifting short-dashed, cross flow
+/// dash-dotted), resistance dotted, propeller and rudder solid; each in its own
+/// colour so that six curves and arrows stay apart. The total is [`total`].
+pub fn mechanism(mechanism: Mechanism) -> LineStyle {
+    let (color, dash) = match mechanism {
+        Mechanism::IdealFluid => (Color::SERIES[0], Dash::LongDash),
+        Mechanism::HullLifting => (Color::SERIES[1], Dash::ShortDash),
+        Mechanism::CrossFlow => (Color::SERIES[2], Dash::DashDot),
+        Mechanism::Resistance => (Color::SERIES[3], Dash::Dotted),
+        Mechanism::Propeller => (Color::SERIES[4], Dash::Solid),
+        Mechanism::Rudder => (Color::rgb(170, 30, 30), Dash::Solid),
+    };
+    LineStyle {
+        color,
+        width: COMPONENT_WIDTH,
+        dash,
+    }
+}
+
+/// The time cursor: a thin solid red vertical line at `time_s` over `[y_from, y_to]`.
+pub fn cursor_line(time_s: f64, y_from: f64, y_to: f64) -> Series {
+    Series {
+        label: String::new(),
+        points: vec![[time_s, y_from], [time_s, y_to]],
+        style: LineStyle {
+            color: CURSOR,
+            width: 1.5,
+            dash: Dash::Solid,
+        },
+    }
+}
+
+/// The colour of the time cursor and its marker on the trajectory.
+pub const CURSOR: Color = Color::rgb(220, 20, 60);
