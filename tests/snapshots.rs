@@ -20,8 +20,9 @@ use std::path::{Path, PathBuf};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, ManeuverRun, RunSetup, simulate};
 use quadrant::plot::figure::Figure;
+use quadrant::plot::figures::playback::{PlaybackOptions, figures as playback_figures};
 use quadrant::plot::figures::{FigureName, LabelledRun, build};
-use quadrant::plot::layout::layout;
+use quadrant::plot::layout::{layout, layout_row};
 use quadrant::plot::offscreen::{OffscreenRenderer, RgbaImage};
 use quadrant::plot::png_export::{decode_png, encode_png};
 use quadrant::plot::tessellate::tessellate;
@@ -74,8 +75,17 @@ fn snapshot_dir() -> PathBuf {
 }
 
 fn check(name: &str, figure: &Figure) {
+    check_figures(name, std::slice::from_ref(figure), SIZE);
+}
+
+/// Figures side by side (one alone as [`check`] lays it out) at `size`.
+fn check_figures(name: &str, figures: &[Figure], size: (u32, u32)) {
     let mut renderer = OffscreenRenderer::new().unwrap_or_else(|e| panic!("{e}"));
-    let mesh = tessellate(&layout(figure, SIZE.0, SIZE.1).scene);
+    let placed = match figures {
+        [one] => layout(one, size.0, size.1),
+        many => layout_row(many, size.0, size.1),
+    };
+    let mesh = tessellate(&placed.scene);
     let actual = renderer.render(&mesh).unwrap_or_else(|e| panic!("{e}"));
     let golden_path = snapshot_dir().join(format!("{name}.png"));
     if std::env::var_os("QUADRANT_BLESS").is_some() {
@@ -185,6 +195,15 @@ fn time_histories_of_two_zigzags() {
 fn force_history_of_the_zigzag() {
     let runs = runs(&["zigzag:20/20"]);
     check("force_history", &figure(FigureName::ForceHistory, &runs));
+}
+
+#[test]
+fn playback_of_the_zigzag_at_120_s() {
+    let runs = runs(&["zigzag:20/20"]);
+    let run = LabelledRun::new(runs[0].0.clone(), &runs[0].1);
+    let figures = playback_figures(&common::tanker(), &run, None, &PlaybackOptions::at(120.0));
+    assert_eq!(figures.len(), 2);
+    check_figures("playback_zigzag_120s", &figures, (1280, 800));
 }
 
 #[test]

@@ -77,6 +77,13 @@ pub struct Arrow {
     pub label: String,
 }
 
+/// A text at a data point (a mark beside an arrow or a point).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    pub at: [f64; 2],
+    pub text: String,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// Label with its unit, e.g. "beta (deg)".
@@ -140,6 +147,10 @@ pub struct Panel {
     /// Horizontal reference lines (e.g. the mean of Fig. 8, zero lines).
     pub reference_lines: Vec<(f64, LineStyle)>,
     pub legend: LegendPosition,
+    /// Texts at data points; they do not widen the data's range.
+    pub labels: Vec<Label>,
+    /// Lines of text in a box at the panel's top left (a readout).
+    pub notes: Vec<String>,
 }
 
 impl Panel {
@@ -154,6 +165,8 @@ impl Panel {
             arrows: Vec::new(),
             reference_lines: Vec::new(),
             legend: LegendPosition::TopRight,
+            labels: Vec::new(),
+            notes: Vec::new(),
         }
     }
 }

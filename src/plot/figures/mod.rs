@@ -6,6 +6,7 @@
 pub mod cross_flow;
 pub mod force_history;
 pub mod hull_forces;
+pub mod playback;
 pub mod propulsion;
 pub mod style;
 pub mod timeseries;

@@ -98,6 +98,9 @@ pub(super) fn draw_panel(
         );
     }
 
+    draw_labels(items, panel, placed, m);
+    draw_notes(items, &panel.notes, &r, m);
+
     // Frame, tick marks and labels.
     stroke(items, r.corners(), true, Color::AXIS, 1.2 * s, Dash::Solid);
     let tick_length = 5.0 * s;
@@ -207,6 +210,54 @@ fn draw_arrow(
             points: clipped,
             color: style.color,
         });
+    }
+}
+
+/// The panel's texts at data points, those inside the frame.
+fn draw_labels(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
+    let r = placed.rect;
+    for label in &panel.labels {
+        let at = placed.to_px(label.at);
+        if at[0] >= r.left && at[0] <= r.right && at[1] >= r.top && at[1] <= r.bottom {
+            text(items, &label.text, at, m.tick_px, Anchor::Start, 0.0);
+        }
+    }
+}
+
+/// Lines of text on a translucent white box at the top left of the panel.
+fn draw_notes(items: &mut Vec<Item>, notes: &[String], r: &Rect, m: &Metrics) {
+    if notes.is_empty() {
+        return;
+    }
+    let s = m.scale;
+    let row = 1.35 * m.tick_px;
+    let pad = 6.0 * s;
+    let widest = notes
+        .iter()
+        .map(|n| text_width(n, m.tick_px))
+        .fold(0.0, f64::max);
+    let (left, top) = (r.left + pad, r.top + pad);
+    let (right, bottom) = (
+        (left + 2.0 * pad + widest).min(r.right),
+        (top + 2.0 * pad + row * notes.len() as f64).min(r.bottom),
+    );
+    items.push(Item::Fill {
+        points: vec![[left, top], [right, top], [right, bottom], [left, bottom]],
+        color: Color::WHITE.with_alpha(215),
+    });
+    for (i, note) in notes.iter().enumerate() {
+        let baseline = top + pad + row * (i as f64 + 0.8);
+        if baseline > r.bottom {
+            break;
+        }
+        text(
+            items,
+            note,
+            [left + pad, baseline],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
     }
 }
 

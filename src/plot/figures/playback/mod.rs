@@ -1,0 +1,240 @@
+//! The playback figures: a run at one instant. On the left the ship to scale on its
+//! track so far, the ghost run's ship at the same time, the velocity with the drift
+//! angle, the rudder at its executed angle, an arrow per mechanism and the total at
+//! its centre of action (one force scale, with a bar) and the pivot point. On the
+//! right the whole trajectory with a marker and the readout, and the side force and
+//! yaw moment of each mechanism against time with the cursor.
+//!
+//! The app's playback view, `quadrant animate` and the snapshots all draw these
+//! figures, so the window and the exported frames are the same picture.
+
+pub mod forces;
+pub mod ship;
+
+use crate::model::ship::Ship;
+use crate::playback::{Instant, Mechanism, Readout, force_arrows, instant_at};
+use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Series, Shape};
+use crate::plot::figures::{HullOutline, LabelledRun, force_history, style};
+use crate::simulation::history::History;
+
+pub use forces::{ForceScale, ForceUnits};
+
+/// The longest arrow of a run is this fraction of Lpp.
+pub const LONGEST_ARROW_LENGTHS: f64 = 0.6;
+/// The ship panel shows this many ship lengths around midship (each way).
+pub const VIEW_HALF_LENGTHS: f64 = 0.75;
+
+/// What the playback shows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlaybackOptions {
+    pub time_s: f64,
+    /// The mechanisms drawn (the total is always drawn).
+    pub shown: Vec<Mechanism>,
+    pub nondimensional: bool,
+}
+
+impl PlaybackOptions {
+    pub fn at(time_s: f64) -> Self {
+        Self {
+            time_s,
+            shown: Mechanism::ALL.to_vec(),
+            nondimensional: false,
+        }
+    }
+}
+
+/// The points of a history up to `time_s`, ending at the interpolated instant.
+fn track_until(history: &History, instant: &Instant) -> Vec<[f64; 2]> {
+    let mut points: Vec<[f64; 2]> = history
+        .samples
+        .iter()
+        .take_while(|s| s.time_s < instant.time_s)
+        .map(|s| [s.state.y0_m, s.state.x0_m])
+        .collect();
+    points.push([instant.state.y0_m, instant.state.x0_m]);
+    points
+}
+
+/// The ship panel: the run's ship and forces at the instant, the ghost behind.
+fn ship_panel(
+    ship: &Ship,
+    run: &LabelledRun,
+    ghost: Option<&LabelledRun>,
+    instant: &Instant,
+    options: &PlaybackOptions,
+) -> Panel {
+    let length_m = ship.hull.length_m;
+    let outline = HullOutline::of_ship(ship);
+    let units = if options.nondimensional {
+        ForceUnits::nondimensional(ship, run.run.setup.approach_speed_m_s)
+    } else {
+        ForceUnits::Kilonewton
+    };
+    let centre = [instant.state.y0_m, instant.state.x0_m];
+    let half = VIEW_HALF_LENGTHS * length_m;
+    let mut panel = Panel::new(
+        format!("t = {:.1} s", instant.time_s),
+        Axis::with_range("y0 (m)", centre[0] - half, centre[0] + half),
+        Axis::with_range("x0 (m)", centre[1] - half, centre[1] + half),
+    );
+    panel.equal_scale = true;
+    panel.legend = LegendPosition::TopRight;
+    if let Some(ghost) = ghost
+        && let Some(at) = instant_at(&ghost.run.history, instant.time_s)
+    {
+        panel.series.push(Series {
+            label: String::new(),
+            points: track_until(&ghost.run.history, &at),
+            style: style::RunStyle::Ghost.line(1),
+        });
+        let frame = ship::frame_of(&at.state);
+        panel.shapes.push(ship::hull_shape(
+            &outline,
+            &frame,
+            style::GHOST.with_alpha(60),
+            style::GHOST,
+        ));
+    }
+    panel.series.push(Series {
+        label: String::new(),
+        points: track_until(&run.run.history, instant),
+        style: run.style.line(0),
+    });
+    let frame = ship::frame_of(&instant.state);
+    panel.shapes.push(ship::hull_shape(
+        &outline,
+        &frame,
+        run.style.color(0).with_alpha(90),
+        run.style.color(0),
+    ));
+    panel.series.push(ship::rudder_series(
+        ship.rudder.x_r_m,
+        length_m,
+        instant.rudder_angle_rad,
+        &frame,
+    ));
+    let (velocity, speed) = ship::velocity_arrow(&instant.state, &frame);
+    panel.arrows.push(velocity);
+    panel.labels.push(speed);
+    let scale = ForceScale::for_run(&run.run.history, LONGEST_ARROW_LENGTHS * length_m);
+    let arrows = force_arrows(&instant.forces, &options.shown, length_m);
+    let drawing = forces::draw_arrows(&arrows, &frame, &scale, length_m, units);
+    panel.arrows.extend(drawing.arrows);
+    panel.series.extend(drawing.series);
+    panel.labels.extend(drawing.labels);
+    if let Some((marker, label)) = ship::pivot_marker(instant, length_m, &frame) {
+        panel.shapes.push(marker);
+        panel.labels.push(label);
+    }
+    panel.arrows.push(forces::scale_bar(
+        &scale,
+        [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+        units,
+    ));
+    // The legend: each arrow's colour with its X, Y, N (no points: nothing drawn).
+    for arrow in &arrows {
+        panel.series.push(Series {
+            label: format!("{}: {}", arrow.title(), units.write(arrow.force)),
+            points: Vec::new(),
+            style: forces::arrow_style(arrow.mechanism),
+        });
+    }
+    panel
+}
+
+/// The whole trajectory, faint, with the part so far in colour, a marker at the
+/// instant and the readout.
+fn overview_panel(run: &LabelledRun, instant: &Instant) -> Panel {
+    let mut panel = Panel::new("Trajectory", Axis::new("y0 (m)"), Axis::new("x0 (m)"));
+    panel.equal_scale = true;
+    panel.legend = LegendPosition::None;
+    let history = &run.run.history;
+    panel.series.push(Series {
+        label: String::new(),
+        points: history
+            .samples
+            .iter()
+            .map(|s| [s.state.y0_m, s.state.x0_m])
+            .collect(),
+        style: style::reference(),
+    });
+    panel.series.push(Series {
+        label: String::new(),
+        points: track_until(history, instant),
+        style: run.style.line(0),
+    });
+    let (lo, hi) = history.samples.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), s| {
+            let p = [s.state.y0_m, s.state.x0_m];
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    let size = 0.03 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0);
+    let [y, x] = [instant.state.y0_m, instant.state.x0_m];
+    panel.shapes.push(Shape {
+        points: vec![[y + size, x], [y, x + size], [y - size, x], [y, x - size]],
+        fill: style::CURSOR,
+        outline: None,
+    });
+    panel.notes = Readout::of(instant)
+        .motion
+        .into_iter()
+        .map(|(label, value)| format!("{label} = {value}"))
+        .collect();
+    panel
+}
+
+/// Y and N of the shown mechanisms and the total against time, with the cursor.
+fn time_panels(run: &LabelledRun, options: &PlaybackOptions, time_s: f64) -> [Panel; 2] {
+    let make = |title: &str, label: &str, pick: force_history::Pick| {
+        let mut panel = Panel::new(title, Axis::new("t (s)"), Axis::new(label));
+        panel.legend = LegendPosition::None;
+        panel.reference_lines.push((0.0, style::reference()));
+        let shown =
+            |s: &Series| s.label == "Total" || options.shown.iter().any(|m| m.title() == s.label);
+        panel.series = force_history::component_series(&run.run.history, pick)
+            .into_iter()
+            .filter(shown)
+            .collect();
+        if let Some([lo, hi]) = style::y_extent(&panel.series) {
+            panel.series.push(style::cursor_line(time_s, lo, hi));
+        }
+        panel
+    };
+    [
+        make("Side force", "Y (MN)", |f| f.y_n * 1e-6),
+        make("Yaw moment", "N (MN m)", |f| f.n_n_m * 1e-6),
+    ]
+}
+
+/// The two playback figures (ship; trajectory and time plots), side by side; none for
+/// a run without samples.
+pub fn figures(
+    ship: &Ship,
+    run: &LabelledRun,
+    ghost: Option<&LabelledRun>,
+    options: &PlaybackOptions,
+) -> Vec<Figure> {
+    let Some(instant) = instant_at(&run.run.history, options.time_s) else {
+        return Vec::new();
+    };
+    let left = Figure::new(
+        format!("Forces in motion: {}", run.label),
+        1,
+        vec![ship_panel(ship, run, ghost, &instant, options)],
+    );
+    let [side, moment] = time_panels(run, options, instant.time_s);
+    let right = Figure::new(
+        String::new(),
+        1,
+        vec![overview_panel(run, &instant), side, moment],
+    );
+    vec![left, right]
+}
+
+#[cfg(test)]
+mod tests;
