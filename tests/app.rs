@@ -158,3 +158,52 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
     harness.run_steps(3);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }
+
+#[test]
+fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
+    let mut harness = harness("zigzag:20/20", View::Playback);
+    harness.run_steps(2);
+    assert_eq!(harness.state().playback().cursor.time_s, 0.0);
+    // Panel 2 is the side force against time: click at t = 200 s on its zero line.
+    let at = harness
+        .state()
+        .playback()
+        .to_screen(2, [200.0, 0.0])
+        .unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.event(eframe::egui::Event::PointerButton {
+        pos: at,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: eframe::egui::Modifiers::NONE,
+    });
+    harness.run_steps(2);
+    let t = harness.state().playback().cursor.time_s;
+    // One point of the pointer is well under a second at this plot's scale.
+    assert!((t - 200.0).abs() < 2.0, "cursor at {t} s");
+    // Play at x10: every frame moves the cursor on by 10 simulated seconds per second.
+    harness.get_by_label("Play").click();
+    harness.run_steps(10);
+    let cursor = harness.state().playback().cursor;
+    assert!(cursor.playing);
+    assert!(cursor.time_s > t + 0.5, "{} after {t}", cursor.time_s);
+    // Space pauses; the right arrow steps one second.
+    harness.key_press(eframe::egui::Key::Space);
+    harness.run_steps(1);
+    let paused = harness.state().playback().cursor;
+    assert!(!paused.playing);
+    harness.key_press(eframe::egui::Key::ArrowRight);
+    harness.run_steps(1);
+    let stepped = harness.state().playback().cursor.time_s;
+    assert!((stepped - paused.time_s - 1.0).abs() < 1e-9, "{stepped}");
+    // A coefficient change keeps the cursor where it was.
+    let app = harness.state_mut();
+    let k_lr = index_of(app, "rudder.k_LR");
+    app.session.set_coefficient(k_lr, 2.0);
+    app.session.wait();
+    harness.run_steps(2);
+    assert_eq!(harness.state().playback().cursor.time_s, stepped);
+}

@@ -11,6 +11,7 @@ pub mod run_identity;
 mod screenshot;
 pub mod session;
 mod status_bar;
+pub mod time_cursor;
 mod ui;
 pub mod views;
 mod worker;
@@ -44,6 +45,8 @@ pub struct GuiOptions {
     pub ship: Option<PathBuf>,
     pub maneuver: Option<Maneuver>,
     pub view: Option<View>,
+    /// Where the playback's time cursor starts, in seconds.
+    pub time_s: Option<f64>,
     /// Render the first frames, save the window to this PNG and exit.
     pub screenshot: Option<PathBuf>,
 }

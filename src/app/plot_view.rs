@@ -31,9 +31,20 @@ pub struct PlotView {
     needs_fine: bool,
     /// Where the plot was last shown, in points, and the pixels per point then.
     shown_at: Option<(egui::Rect, f64)>,
+    /// A drag moves a time cursor instead of panning: [`Self::show_indexed`] then
+    /// reports the pointer while it is dragged as well as when it clicks.
+    pub scrubbing: bool,
 }
 
 impl PlotView {
+    /// A plot whose drags move a time cursor instead of panning.
+    pub fn scrubbing() -> Self {
+        Self {
+            scrubbing: true,
+            ..Self::default()
+        }
+    }
+
     /// Back to the data's own ranges.
     pub fn fit(&mut self) {
         self.overrides.clear();
@@ -87,6 +98,18 @@ impl PlotView {
         figures: &[Figure],
         revision: u64,
     ) -> Option<[f64; 2]> {
+        self.show_indexed(ui, render_state, figures, revision)
+            .map(|(_, point)| point)
+    }
+
+    /// [`Self::show`], also saying which panel (counted over all figures) was hit.
+    pub fn show_indexed(
+        &mut self,
+        ui: &mut egui::Ui,
+        render_state: Option<&RenderState>,
+        figures: &[Figure],
+        revision: u64,
+    ) -> Option<(usize, [f64; 2])> {
         let rect = ui.available_rect_before_wrap();
         let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
         let scale = f64::from(ui.ctx().pixels_per_point());
@@ -157,11 +180,10 @@ impl PlotView {
             );
             painter.galley(at, galley, egui::Color32::BLACK);
         }
-        let pointer = response
-            .interact_pointer_pos()
-            .filter(|_| response.clicked())?;
-        let (_, panel) = self.panel_at(to_px(pointer))?;
-        Some(panel.to_data(to_px(pointer)))
+        let hit = response.clicked() || (self.scrubbing && response.dragged());
+        let pointer = response.interact_pointer_pos().filter(|_| hit)?;
+        let (index, panel) = self.panel_at(to_px(pointer))?;
+        Some((index, panel.to_data(to_px(pointer))))
     }
 
     fn handle_input(
@@ -185,7 +207,7 @@ impl PlotView {
             y: panel.y_range,
         });
         let mut next = current;
-        if response.dragged() {
+        if response.dragged() && !self.scrubbing {
             let delta = response.drag_delta();
             let here = panel.to_data(to_px(pointer));
             let before = panel.to_data(to_px(pointer - delta));

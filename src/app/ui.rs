@@ -16,7 +16,7 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{SensitivityView, View, ViewContext, Views};
+use super::views::{PlaybackView, SensitivityView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -65,10 +65,14 @@ impl QuadrantApp {
             session.wait();
         }
         let screenshot_error = ScreenshotOutcome::default();
+        let mut views = Views::default();
+        if let Some(time_s) = options.time_s {
+            views.playback.cursor.time_s = time_s;
+        }
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
-            views: Views::default(),
+            views,
             ship_panel: ShipPanel,
             run_panel: RunPanel,
             coefficients: CoefficientPanel::default(),
@@ -155,6 +159,15 @@ impl QuadrantApp {
             size,
             format,
         )
+    }
+
+    /// The playback view (its time cursor and switches).
+    pub fn playback(&self) -> &PlaybackView {
+        &self.views.playback
+    }
+
+    pub fn playback_mut(&mut self) -> &mut PlaybackView {
+        &mut self.views.playback
     }
 
     /// The sensitivity explorer (its sweep and chart).

@@ -14,12 +14,23 @@ pub struct GuiArgs {
     /// The maneuver to start with (default zigzag:20/20).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Option<ManeuverArg>,
-    /// The view to open: trajectory, time, forces, crossflow, propulsion or characteristics.
+    /// The view to open: trajectory, time, playback, forces, crossflow, propulsion,
+    /// characteristics or sensitivity.
     #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
     view: Option<View>,
+    /// Where the playback's time cursor starts, in seconds (clamped to the run).
+    #[arg(long, value_name = "T", value_parser = parse_time)]
+    time: Option<f64>,
     /// Render the first frames, save the window as PNG and exit.
     #[arg(long, value_name = "FILE")]
     screenshot: Option<PathBuf>,
+}
+
+fn parse_time(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(t) if t.is_finite() && t >= 0.0 => Ok(t),
+        _ => Err(format!("`{text}` is not a time in seconds (0 or more)")),
+    }
 }
 
 pub fn run(args: GuiArgs) -> Result<String, String> {
@@ -27,6 +38,7 @@ pub fn run(args: GuiArgs) -> Result<String, String> {
         ship: args.ship,
         maneuver: args.maneuver.map(|m| m.maneuver),
         view: args.view,
+        time_s: args.time,
         screenshot: args.screenshot,
     })
     .map_err(|e| e.to_string())?;

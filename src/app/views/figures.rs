@@ -17,7 +17,7 @@ use crate::ship::validate::validate;
 
 /// The ship the figures show: the edited one where its values are valid, else the
 /// file's.
-fn edited_ship(session: &Session) -> Ship {
+pub(super) fn edited_ship(session: &Session) -> Ship {
     if validate(&session.edited).is_ok() {
         Ship::from_file(&session.edited)
     } else {

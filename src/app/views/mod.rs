@@ -6,6 +6,7 @@ mod characteristics;
 mod cross_flow;
 mod figures;
 mod forces;
+pub mod playback;
 mod propulsion;
 pub mod sensitivity;
 mod time;
@@ -22,6 +23,7 @@ use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use cross_flow::CrossFlowView;
 pub use forces::{ForcesView, HullFigure};
+pub use playback::PlaybackView;
 pub use propulsion::PropulsionView;
 pub use sensitivity::SensitivityView;
 pub use time::TimeView;
@@ -32,6 +34,7 @@ pub use trajectory::TrajectoryView;
 pub enum View {
     Trajectory,
     Time,
+    Playback,
     Forces,
     CrossFlow,
     Propulsion,
@@ -40,9 +43,10 @@ pub enum View {
 }
 
 impl View {
-    pub const ALL: [View; 7] = [
+    pub const ALL: [View; 8] = [
         View::Trajectory,
         View::Time,
+        View::Playback,
         View::Forces,
         View::CrossFlow,
         View::Propulsion,
@@ -55,6 +59,7 @@ impl View {
         match self {
             View::Trajectory => "trajectory",
             View::Time => "time",
+            View::Playback => "playback",
             View::Forces => "forces",
             View::CrossFlow => "crossflow",
             View::Propulsion => "propulsion",
@@ -67,7 +72,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, forces, crossflow, propulsion, characteristics, sensitivity"
+    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity"
 )]
 pub struct UnknownView(pub String);
 
@@ -120,6 +125,7 @@ pub trait AppView {
 pub struct Views {
     pub trajectory: TrajectoryView,
     pub time: TimeView,
+    pub playback: PlaybackView,
     pub forces: ForcesView,
     pub cross_flow: CrossFlowView,
     pub propulsion: PropulsionView,
@@ -132,6 +138,7 @@ impl Views {
         match view {
             View::Trajectory => &self.trajectory,
             View::Time => &self.time,
+            View::Playback => &self.playback,
             View::Forces => &self.forces,
             View::CrossFlow => &self.cross_flow,
             View::Propulsion => &self.propulsion,
@@ -144,6 +151,7 @@ impl Views {
         match view {
             View::Trajectory => &mut self.trajectory,
             View::Time => &mut self.time,
+            View::Playback => &mut self.playback,
             View::Forces => &mut self.forces,
             View::CrossFlow => &mut self.cross_flow,
             View::Propulsion => &mut self.propulsion,
@@ -177,6 +185,7 @@ mod tests {
             [
                 "Trajectory",
                 "Time histories",
+                "Playback",
                 "Hull forces",
                 "Cross flow",
                 "Propeller and rudder",
