@@ -582,3 +582,70 @@ mod sensitivity {
         assert!(!std::path::Path::new("never.png").exists());
     }
 }
+
+#[test]
+fn animate_writes_a_gif_of_the_expected_frames() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("zigzag.gif");
+    let (code, stdout, stderr) = output(&[
+        "animate",
+        "--condition",
+        "csrs",
+        "--maneuver",
+        "zigzag:20/20",
+        "--gif",
+        path.to_str().unwrap(),
+        "--fps",
+        "5",
+        "--speedup",
+        "60",
+        "--size",
+        "320x240",
+        "--from",
+        "0",
+        "--to",
+        "120",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stdout.contains("bytes"), "{stdout}");
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::RGBA);
+    let mut decoder = options
+        .read_info(std::fs::File::open(&path).unwrap())
+        .unwrap();
+    assert_eq!((decoder.width(), decoder.height()), (320, 240));
+    let mut frames: Vec<Vec<u8>> = Vec::new();
+    while let Some(frame) = decoder.read_next_frame().unwrap() {
+        assert_eq!((frame.width, frame.height), (320, 240));
+        // 5 frames a second: 20 hundredths each.
+        assert_eq!(frame.delay, 20);
+        frames.push(frame.buffer.to_vec());
+    }
+    // 120 s at 60 simulated seconds per second and 5 fps: a frame every 12 s, 0 to 120.
+    assert_eq!(frames.len(), 11);
+    for pair in frames.windows(2) {
+        let differing = pair[0]
+            .chunks(4)
+            .zip(pair[1].chunks(4))
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(
+            differing > 100,
+            "successive frames differ in {differing} pixels"
+        );
+    }
+    assert_one_line_error(
+        &[
+            "animate",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "zigzag:20/20",
+            "--gif",
+            path.to_str().unwrap(),
+            "--fps",
+            "99",
+        ],
+        "--fps 99",
+    );
+}

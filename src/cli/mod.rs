@@ -1,6 +1,8 @@
 //! The command line: `quadrant validate`, `spp`, `run`, `sensitivity` and `plot`. Every error is one line on
 //! stderr and a non-zero exit status.
 
+#[cfg(feature = "plot")]
+mod animate;
 #[cfg(feature = "app")]
 mod gui;
 #[cfg(feature = "plot")]
@@ -48,6 +50,10 @@ enum Command {
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
+    /// Film a run's playback (ship, forces at their centres of action, pivot point,
+    /// readout) as an animated GIF.
+    #[cfg(feature = "plot")]
+    Animate(animate::AnimateArgs),
     /// Open the desktop app (also what `quadrant` alone does).
     #[cfg(feature = "app")]
     Gui(gui::GuiArgs),
@@ -177,6 +183,8 @@ pub fn main() -> ExitCode {
         Command::Sensitivity(args) => sensitivity::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
+        #[cfg(feature = "plot")]
+        Command::Animate(args) => animate::run(args),
         #[cfg(feature = "app")]
         Command::Gui(args) => gui::run(args),
     };

@@ -3,6 +3,7 @@
 //! meshes ([`tessellate`]) drawn by wgpu, and written as SVG ([`svg`]) from the same
 //! scene. Depends on the core, never the reverse.
 
+pub mod animation;
 pub mod clip;
 pub mod color;
 pub mod dash;
