@@ -40,6 +40,45 @@ pub enum ExportError {
     },
     #[error(transparent)]
     Ship(#[from] ShipFileError),
+    #[error(transparent)]
+    Animation(#[from] crate::plot::animation::AnimationError),
+}
+
+/// The film of the Export menu: the slide defaults of `quadrant animate`.
+pub const PLAYBACK_GIF: crate::plot::animation::AnimationSpec =
+    crate::plot::animation::AnimationSpec {
+        size: (960, 540),
+        fps: 10.0,
+        speedup: 30.0,
+        from_s: 0.0,
+        to_s: None,
+    };
+
+/// The edited run's playback (the file's run as its ghost) as a GIF at
+/// [`PLAYBACK_GIF`].
+pub fn playback_gif(
+    ship: &crate::model::ship::Ship,
+    run: &ManeuverRun,
+    ghost: Option<&ManeuverRun>,
+    label: String,
+    path: &Path,
+) -> Result<(), ExportError> {
+    use crate::app::run_identity::RunIdentity;
+    use crate::plot::figures::LabelledRun;
+    let current = LabelledRun::new(label, run).with_style(RunIdentity::Edited.style());
+    let ghost = ghost.map(|g| {
+        LabelledRun::new(RunIdentity::FileValues.name(), g)
+            .with_style(RunIdentity::FileValues.style())
+    });
+    crate::plot::animation::write_gif(
+        path,
+        ship,
+        &current,
+        ghost.as_ref(),
+        &PLAYBACK_GIF,
+        |_, _| {},
+    )?;
+    Ok(())
 }
 
 /// Writes `figures` side by side as one image of `size` pixels.
@@ -66,4 +105,41 @@ pub fn history_csv(run: &ManeuverRun, path: &Path) -> Result<(), ExportError> {
 
 pub fn ship_toml(ship: &ShipFile, path: &Path) -> Result<(), ExportError> {
     Ok(save_ship_file(ship, path)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::condition::Condition;
+    use crate::maneuver::{Maneuver, RunSetup, simulate};
+
+    #[test]
+    fn the_menus_gif_is_the_whole_run_at_the_slide_defaults() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/tanker.toml");
+        let file = crate::ship::io::load_ship_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let ship = crate::model::ship::Ship::from_file(&file);
+        let maneuver = Maneuver::parse("turning:-35").unwrap_or_else(|e| panic!("{e}"));
+        let mut setup = RunSetup::new(&ship, Condition::Csrs, maneuver);
+        setup.duration_s = Some(30.0);
+        let run = simulate(&ship, &setup).unwrap_or_else(|e| panic!("{e}"));
+        let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
+        let out = dir.path().join("playback.gif");
+        playback_gif(&ship, &run, Some(&run), "turn".into(), &out)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let bytes = std::fs::read(&out).unwrap_or_else(|e| panic!("{e}"));
+        let mut decoder = gif::DecodeOptions::new()
+            .read_info(bytes.as_slice())
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((decoder.width(), decoder.height()), (960, 540));
+        let mut frames = 0;
+        while decoder
+            .read_next_frame()
+            .unwrap_or_else(|e| panic!("{e}"))
+            .is_some()
+        {
+            frames += 1;
+        }
+        // 30 s at x30 and 10 fps: a frame every 3 s, 0 to 30 s.
+        assert_eq!(frames, 11);
+    }
 }

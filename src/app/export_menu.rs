@@ -1,7 +1,9 @@
 //! The Export menu: the current view as PNG (at a chosen size) or SVG, the time history
-//! as CSV and the edited ship as TOML, each through a save dialog.
+//! as CSV, the playback as an animated GIF and the edited ship as TOML, each through a
+//! save dialog.
 
 use std::path::{Path, PathBuf};
+use std::sync::mpsc;
 
 use eframe::egui;
 
@@ -11,12 +13,15 @@ use super::views::AppView;
 
 pub struct ExportMenu {
     png_size: (u32, u32),
+    /// A GIF being filmed on its own thread; its outcome arrives here.
+    film: Option<mpsc::Receiver<String>>,
 }
 
 impl Default for ExportMenu {
     fn default() -> Self {
         Self {
             png_size: PNG_SIZES[0],
+            film: None,
         }
     }
 }
@@ -52,6 +57,33 @@ fn report(result: Result<(), ExportError>, path: &Path) -> String {
 }
 
 impl ExportMenu {
+    /// The outcome of a GIF filmed in the background, once it is written.
+    pub fn poll(&mut self) -> Option<String> {
+        let message = self.film.as_ref()?.try_recv().ok()?;
+        self.film = None;
+        Some(message)
+    }
+
+    /// Films the edited run's playback on a thread (about as long as
+    /// `quadrant animate` at its defaults takes); [`Self::poll`] reports it.
+    fn film(&mut self, session: &Session, path: PathBuf, ctx: &egui::Context) -> Option<String> {
+        let run = session.current.clone()?;
+        let ghost = session.ghost.clone();
+        let ship = crate::model::ship::Ship::from_file(&session.edited);
+        let label = session.editor.label();
+        let (send, receive) = mpsc::channel();
+        let ctx = ctx.clone();
+        self.film = Some(receive);
+        std::thread::spawn(move || {
+            let result = export::playback_gif(&ship, &run, ghost.as_deref(), label, &path);
+            // The window may have closed meanwhile: then nobody waits for the message.
+            if send.send(report(result, &path)).is_ok() {
+                ctx.request_repaint();
+            }
+        });
+        Some("filming the playback as GIF…".to_string())
+    }
+
     /// The menu's entries for `view` (named `stem` in file names); returns the outcome
     /// of an export.
     pub fn ui(
@@ -89,6 +121,17 @@ impl ExportMenu {
             && let Some(path) = save_dialog("CSV", "csv", "history")
         {
             message = Some(report(export::history_csv(&run, &path), &path));
+        }
+        if ui
+            .add_enabled(
+                session.current.is_some() && self.film.is_none(),
+                egui::Button::new("Playback as GIF…"),
+            )
+            .on_hover_text("960x540, 10 frames per second, 30 simulated seconds per second")
+            .clicked()
+            && let Some(path) = save_dialog("GIF animation", "gif", "playback")
+        {
+            message = self.film(session, path, ui.ctx());
         }
         if ui.button("Edited ship as TOML…").clicked()
             && let Some(path) = save_dialog("Ship file", "toml", "ship")

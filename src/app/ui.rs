@@ -275,6 +275,9 @@ impl eframe::App for QuadrantApp {
         self.status_bar.frame_started(started);
         self.session.poll();
         self.views.sensitivity.poll(&self.session);
+        if let Some(message) = self.export_menu.poll() {
+            self.message = Some(message);
+        }
         let ctx = ui.ctx().clone();
         self.start_screenshot_sweep(&ctx);
         // The panels get no fill of their own: the window is cleared to their colour
