@@ -10,6 +10,7 @@
 //! until the device has finished. Only presenting to the screen is left out.
 //! "with re-simulation" also waits for the new run of the 20/20 zigzag first, so it is
 //! the time until the frame shows the changed run.
+//! "while playing" is the playback view with its cursor running instead of a drag.
 //! Run: cargo bench --bench app_frame
 
 use std::iter::once;
@@ -202,5 +203,35 @@ fn drag_frames(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(app_frame, drag_frames);
+/// A playback frame while playing the 20/20 zigzag at x10 (target 16 ms): the cursor
+/// moves on, the playback figures are rebuilt, laid out, tessellated and drawn (fine,
+/// as no button is held), and the window painted. From the end it starts again.
+fn playback_frames(c: &mut Criterion) {
+    let mut group = c.benchmark_group("app frame while playing, 1280x800");
+    group.sample_size(20);
+    let mut harness = harness(View::Playback);
+    // Let go of the button the harness holds: playback draws without a drag.
+    harness.input_mut().events.push(egui::Event::PointerButton {
+        pos: egui::pos2(300.0, 790.0),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.step();
+    let window = Window::new(&harness);
+    group.bench_function("playback, zigzag 20/20 at x10", |b| {
+        b.iter(|| {
+            let cursor = &mut harness.state_mut().playback_mut().cursor;
+            if !cursor.playing {
+                cursor.time_s = 0.0;
+                cursor.playing = true;
+            }
+            harness.step();
+            window.paint(&harness);
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(app_frame, drag_frames, playback_frames);
 criterion_main!(app_frame);
