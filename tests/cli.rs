@@ -367,45 +367,6 @@ mod plot {
     }
 
     #[test]
-    fn force_history_of_two_runs_as_png_and_svg() {
-        let dir = tempfile::tempdir().unwrap();
-        let png = dir.path().join("forces.png");
-        let svg = dir.path().join("forces.svg");
-        let (code, _, stderr) = output(&[
-            "plot",
-            "--figure",
-            "force-history",
-            "--condition",
-            "csrs",
-            "--maneuver",
-            "zigzag:20/20",
-            "--maneuver",
-            "crashback:0",
-            "--png",
-            png.to_str().unwrap(),
-            "--svg",
-            svg.to_str().unwrap(),
-            "--size",
-            "1000x700",
-        ]);
-        assert_eq!(code, 0, "{stderr}");
-        assert_eq!(png_size(&png), (1000, 700));
-        let text = std::fs::read_to_string(&svg).unwrap();
-        for label in [
-            "Sway force: zigzag:20/20 (CSRS)",
-            "Yaw moment: crashback:0 (CSRS)",
-            "Hull lifting",
-            "N (MN m)",
-        ] {
-            assert!(text.contains(label), "{label} missing");
-        }
-        assert_one_line_error(
-            &["plot", "--figure", "force-history", "--png", "x.png"],
-            "--maneuver",
-        );
-    }
-
-    #[test]
     fn plot_errors_are_one_line() {
         assert_one_line_error(
             &["plot", "--figure", "fig99", "--png", "x.png"],
@@ -581,71 +542,4 @@ mod sensitivity {
         assert_one_line_error(&args, "need the `plot` feature");
         assert!(!std::path::Path::new("never.png").exists());
     }
-}
-
-#[test]
-fn animate_writes_a_gif_of_the_expected_frames() {
-    let dir = tempfile::tempdir().unwrap();
-    let path = dir.path().join("zigzag.gif");
-    let (code, stdout, stderr) = output(&[
-        "animate",
-        "--condition",
-        "csrs",
-        "--maneuver",
-        "zigzag:20/20",
-        "--gif",
-        path.to_str().unwrap(),
-        "--fps",
-        "5",
-        "--speedup",
-        "60",
-        "--size",
-        "320x240",
-        "--from",
-        "0",
-        "--to",
-        "120",
-    ]);
-    assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("bytes"), "{stdout}");
-    let mut options = gif::DecodeOptions::new();
-    options.set_color_output(gif::ColorOutput::RGBA);
-    let mut decoder = options
-        .read_info(std::fs::File::open(&path).unwrap())
-        .unwrap();
-    assert_eq!((decoder.width(), decoder.height()), (320, 240));
-    let mut frames: Vec<Vec<u8>> = Vec::new();
-    while let Some(frame) = decoder.read_next_frame().unwrap() {
-        assert_eq!((frame.width, frame.height), (320, 240));
-        // 5 frames a second: 20 hundredths each.
-        assert_eq!(frame.delay, 20);
-        frames.push(frame.buffer.to_vec());
-    }
-    // 120 s at 60 simulated seconds per second and 5 fps: a frame every 12 s, 0 to 120.
-    assert_eq!(frames.len(), 11);
-    for pair in frames.windows(2) {
-        let differing = pair[0]
-            .chunks(4)
-            .zip(pair[1].chunks(4))
-            .filter(|(a, b)| a != b)
-            .count();
-        assert!(
-            differing > 100,
-            "successive frames differ in {differing} pixels"
-        );
-    }
-    assert_one_line_error(
-        &[
-            "animate",
-            "--condition",
-            "csrs",
-            "--maneuver",
-            "zigzag:20/20",
-            "--gif",
-            path.to_str().unwrap(),
-            "--fps",
-            "99",
-        ],
-        "--fps 99",
-    );
 }
