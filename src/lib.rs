@@ -7,6 +7,7 @@
 #[cfg(feature = "app")]
 pub mod app;
 pub mod atomic_write;
+pub mod body_frame;
 pub mod characteristics;
 pub mod coefficients;
 pub mod condition;
@@ -16,6 +17,7 @@ pub mod machinery;
 pub mod maneuver;
 pub mod model;
 pub mod monte_carlo;
+pub mod playback;
 #[cfg(feature = "plot")]
 pub mod plot;
 pub mod roots;

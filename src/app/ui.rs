@@ -16,7 +16,7 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{SensitivityView, View, ViewContext, Views};
+use super::views::{PlaybackView, SensitivityView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -65,10 +65,14 @@ impl QuadrantApp {
             session.wait();
         }
         let screenshot_error = ScreenshotOutcome::default();
+        let mut views = Views::default();
+        if let Some(time_s) = options.time_s {
+            views.playback.cursor.time_s = time_s;
+        }
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
-            views: Views::default(),
+            views,
             ship_panel: ShipPanel::default(),
             run_panel: RunPanel,
             coefficients: CoefficientPanel::default(),
@@ -165,6 +169,15 @@ impl QuadrantApp {
     /// Where data point `data` of the current view's plot panel `panel` was last shown.
     pub fn plot_position(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
         self.views.get(self.view).to_screen(panel, data)
+    }
+
+    /// The playback view (its time cursor and switches).
+    pub fn playback(&self) -> &PlaybackView {
+        &self.views.playback
+    }
+
+    pub fn playback_mut(&mut self) -> &mut PlaybackView {
+        &mut self.views.playback
     }
 
     /// The sensitivity explorer (its sweep and chart).
@@ -276,6 +289,9 @@ impl eframe::App for QuadrantApp {
         self.status_bar.frame_started(started);
         self.session.poll();
         self.views.sensitivity.poll(&self.session);
+        if let Some(message) = self.export_menu.poll() {
+            self.message = Some(message);
+        }
         let ctx = ui.ctx().clone();
         self.start_screenshot_sweep(&ctx);
         // The panels get no fill of their own: the window is cleared to their colour

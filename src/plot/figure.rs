@@ -77,6 +77,13 @@ pub struct Arrow {
     pub label: String,
 }
 
+/// A text at a data point (a mark beside an arrow or a point).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    pub at: [f64; 2],
+    pub text: String,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// Label with its unit, e.g. "beta (deg)".
@@ -144,6 +151,10 @@ pub struct Panel {
     /// it is as long as `series[i].points`, belongs to series i. Not drawn; the app's
     /// pointer readout shows the time at the nearest point.
     pub series_times_s: Vec<Vec<f64>>,
+    /// Texts at data points; they do not widen the data's range.
+    pub labels: Vec<Label>,
+    /// Lines of text in a box at the panel's top left (a readout).
+    pub notes: Vec<String>,
 }
 
 impl Panel {
@@ -159,6 +170,8 @@ impl Panel {
             reference_lines: Vec::new(),
             legend: LegendPosition::TopRight,
             series_times_s: Vec::new(),
+            labels: Vec::new(),
+            notes: Vec::new(),
         }
     }
 
