@@ -13,7 +13,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
 use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
-use quadrant::characteristics::Characteristics;
+use quadrant::characteristics::{Characteristic, Characteristics};
 use quadrant::maneuver::Maneuver;
 
 fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
@@ -200,4 +200,370 @@ fn the_trials_view_judges_the_edited_ship_beside_the_file_values() {
     // The table shows both columns' verdicts.
     assert!(harness.query_all_by_label("pass").count() >= 14);
     assert_eq!(harness.state_mut().current_figures().len(), 1);
+}
+
+#[test]
+fn a_duration_beyond_the_history_is_refused_in_the_app() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let app = harness.state_mut();
+    app.session.duration_s = Some(1e9);
+    app.session.resimulate_all();
+    app.session.wait();
+    let problem = app.session.problem.clone().unwrap_or_default();
+    assert!(
+        problem.contains("exceeds the longest run Quadrant records, 100000 s"),
+        "{problem}"
+    );
+    assert!(app.session.current.is_none());
+    // Within the limit the run ends at the duration given.
+    app.session.duration_s = Some(300.0);
+    app.session.resimulate_all();
+    app.session.wait();
+    assert_eq!(app.session.problem, None);
+    let end = app.session.current.as_ref().unwrap().history.duration_s();
+    assert!((end - 300.0).abs() < 1e-9, "{end}");
+}
+
+#[test]
+fn the_export_menu_samples_the_csv_at_a_fixed_interval() {
+    let mut harness = harness("zigzag:10/10", View::Time);
+    let dir = tempfile::tempdir().unwrap();
+    let steps = dir.path().join("steps.csv");
+    let sampled = dir.path().join("sampled.csv");
+    harness.state().export_history_csv(&steps).unwrap();
+    // Switch the field on in the Export menu: rows 1 s apart, plus the events.
+    harness.get_by_label("Export").click();
+    harness.run();
+    harness.get_by_label("CSV rows every").click();
+    harness.run();
+    harness.state().export_history_csv(&sampled).unwrap();
+    let times = |path: &std::path::Path| -> Vec<f64> {
+        csv::Reader::from_path(path)
+            .unwrap()
+            .records()
+            .map(|r| r.unwrap()[0].parse().unwrap())
+            .collect()
+    };
+    let (steps, sampled) = (times(&steps), times(&sampled));
+    let end_s = *steps.last().unwrap();
+    assert_eq!(sampled.last(), Some(&end_s));
+    let whole: Vec<f64> = sampled
+        .iter()
+        .copied()
+        .filter(|t| t.fract() == 0.0)
+        .collect();
+    assert_eq!(whole.len(), end_s.floor() as usize + 1);
+    assert!(whole.iter().enumerate().all(|(k, &t)| t == k as f64));
+    // The 8 events of Table 4's run: four helm reversals (the last is the end) and the
+    // four checks.
+    assert_eq!(sampled.len() - whole.len(), 8, "{sampled:?}");
+}
+
+#[test]
+fn ships_from_the_folder_say_when_their_coefficients_are_estimated() {
+    let mut harness = harness("zigzag:20/20", View::Trajectory);
+    harness
+        .get_by_role_and_label(Role::ComboBox, "Ship")
+        .click();
+    harness.run();
+    // ships/container.toml says `estimated = true`; ships/tanker.toml does not.
+    harness.get_by_label("ships/container.toml (estimated)");
+    harness.get_by_label("ships/tanker.toml");
+    assert!(
+        harness
+            .query_by_label("ships/tanker.toml (estimated)")
+            .is_none()
+    );
+    harness
+        .get_by_label("ships/container.toml (estimated)")
+        .click();
+    harness.run();
+    let app = harness.state_mut();
+    app.session.wait();
+    assert!(app.session.file.estimated);
+    assert_eq!(app.session.ship_origin, "ships/container.toml");
+}
+
+#[test]
+fn the_pointer_readout_names_the_axes_and_the_time_on_the_track() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    // A point of the track: where the edited run is at t = 200 s.
+    let run = harness.state().session.current.clone().unwrap();
+    let sample = run
+        .history
+        .samples
+        .iter()
+        .find(|s| s.time_s >= 200.0)
+        .copied()
+        .unwrap();
+    let data = [sample.state.y0_m, sample.state.x0_m];
+    let at = harness.state().plot_position(0, data).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(2);
+    let readout = harness.get_by_label_contains("y0 (m) = ");
+    let text = readout.value().unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    // Horizontal y0, vertical x0, each within a few metres of the point aimed at (a
+    // pixel of this plot is about 5 m).
+    let value = |line: &str, name: &str| -> f64 {
+        line.strip_prefix(name).unwrap().trim().parse().unwrap()
+    };
+    assert!(
+        (value(lines[0], "y0 (m) =") - data[0]).abs() < 15.0,
+        "{text}"
+    );
+    assert!(
+        (value(lines[1], "x0 (m) =") - data[1]).abs() < 15.0,
+        "{text}"
+    );
+    // The nearest recorded point is the one aimed at, or one beside it (samples are
+    // up to 4 s apart); the ghost's track coincides, so either label may win.
+    let time = lines[2].strip_prefix("t = ").unwrap();
+    let (seconds, on) = time.split_once(" s on ").unwrap();
+    let seconds: f64 = seconds.parse().unwrap();
+    assert!((seconds - sample.time_s).abs() <= 4.5, "{text}");
+    assert!(["turning -35 deg", "file values"].contains(&on), "{text}");
+}
+
+#[test]
+fn the_characteristics_table_names_symbols_and_copies_as_csv() {
+    let mut harness = harness("zigzag:20/20", View::Characteristics);
+    // The paper's symbols with units, not the JSON keys.
+    for label in [
+        "T_a (s)",
+        "alpha_01 (deg)",
+        "alpha_02 (deg)",
+        "difference %",
+    ] {
+        harness.get_by_label(label);
+    }
+    assert!(harness.query_by_label("alpha_01_deg").is_none());
+    harness.get_by_label("Copy as CSV").click();
+    harness.step();
+    let copied: Vec<String> = harness
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .filter_map(|c| match c {
+            eframe::egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(copied.len(), 1, "{copied:?}");
+    let mut reader = csv::Reader::from_reader(copied[0].as_bytes());
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    let app = harness.state();
+    let run = app.session.current.as_deref().unwrap();
+    let values = Characteristics::of(run).values();
+    assert_eq!(rows.len(), values.len());
+    let paper = quadrant::validate::paper_reference(
+        &app.session.file.name,
+        app.session.speed_kn,
+        app.session.condition,
+        &run.setup.maneuver,
+    )
+    .unwrap();
+    let overshoot = rows.iter().find(|r| &r[0] == "alpha_01_deg").unwrap();
+    assert_eq!(&overshoot[1], "alpha_01 (deg)");
+    let number = |text: &str| text.parse::<f64>().unwrap();
+    let simulated = values
+        .iter()
+        .find(|(c, _)| c.key() == "alpha_01_deg")
+        .and_then(|(_, v)| *v)
+        .unwrap();
+    let printed = paper.iter().find(|(k, _)| k == "alpha_01_deg").unwrap().1;
+    assert_eq!(number(&overshoot[2]), simulated);
+    // Unedited: the file's values are the same, the difference 0 and 0 %.
+    assert_eq!(number(&overshoot[3]), simulated);
+    assert_eq!(number(&overshoot[5]), 0.0);
+    assert_eq!(number(&overshoot[6]), printed);
+    let percent = 100.0 * (simulated - printed) / printed;
+    assert!((number(&overshoot[8]) - percent).abs() < 1e-9);
+    // Table 4's CSRS 20/20 first overshoot is within the validation's 4 %.
+    assert!(percent.abs() < 4.0, "{percent}");
+}
+
+#[test]
+fn exports_name_the_edited_coefficients() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let app = harness.state_mut();
+    let k_lr = index_of(app, "rudder.k_LR");
+    let value = app.session.coefficients[k_lr].get(&app.session.file);
+    app.session.set_coefficient(k_lr, 2.0 * value);
+    app.session.wait();
+    harness.run();
+    let app = harness.state_mut();
+    let figures = app.current_figures();
+    let labels: Vec<&str> = figures[0].panels[0]
+        .series
+        .iter()
+        .map(|s| s.label.as_str())
+        .collect();
+    assert!(
+        labels.contains(&"turning -35 deg, k_LR 5.3 -> 10.6"),
+        "{labels:?}"
+    );
+    assert!(labels.contains(&"file values"), "{labels:?}");
+    assert_eq!(
+        figures[0].caption,
+        "Edited coefficients (file -> edited): k_LR 5.3 -> 10.6"
+    );
+    // The SVG export carries both, and so does every other view (here Fig. 5).
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("trajectory.svg");
+    app.export_view(&svg, (1200, 800), ExportFormat::Svg)
+        .unwrap();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        text.contains("turning -35 deg, k_LR 5.3 -&gt; 10.6"),
+        "legend"
+    );
+    assert!(text.contains("Edited coefficients (file -&gt; edited): k_LR 5.3 -&gt; 10.6"));
+    for view in [View::Time, View::Forces, View::CrossFlow, View::Propulsion] {
+        app.view = view;
+        let figures = app.current_figures();
+        assert!(
+            figures
+                .iter()
+                .all(|f| f.caption.ends_with("k_LR 5.3 -> 10.6")),
+            "{view:?}"
+        );
+    }
+    // The CSV's first line is a comment naming the edit.
+    let csv = dir.path().join("history.csv");
+    app.export_history_csv(&csv).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(
+        text.lines().next(),
+        Some("# Edited coefficients (file -> edited): k_LR 5.3 -> 10.6")
+    );
+    assert!(text.lines().nth(1).unwrap().starts_with("t_s,x0_m,"));
+    // Reset: no note, no caption.
+    app.session.reset_all();
+    app.session.wait();
+    app.view = View::Trajectory;
+    let figures = app.current_figures();
+    assert_eq!(figures[0].caption, "");
+    assert_eq!(figures[0].panels[0].series[0].label, "turning -35 deg");
+}
+
+#[test]
+fn the_whole_run_switch_draws_a_turn_past_720_deg() {
+    let mut harness = harness("turning:-35", View::Trajectory);
+    let end_of_track = |app: &mut QuadrantApp| {
+        let figures = app.current_figures();
+        let track = &figures[0].panels[0].series_times_s[0];
+        (figures[0].title.clone(), *track.last().unwrap())
+    };
+    let run_end = harness
+        .state()
+        .session
+        .current
+        .as_ref()
+        .unwrap()
+        .history
+        .duration_s();
+    let (title, drawn_to) = end_of_track(harness.state_mut());
+    assert!(title.contains("every 90 deg of heading change"), "{title}");
+    assert!(drawn_to < 0.8 * run_end, "{drawn_to} of {run_end}");
+    harness.get_by_label("whole run").click();
+    harness.run();
+    let (title, drawn_to) = end_of_track(harness.state_mut());
+    assert!(title.ends_with(" s and at the end)"), "{title}");
+    assert_eq!(drawn_to, run_end);
+}
+
+#[test]
+fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs() {
+    let mut harness = harness("turning:-35", View::Sensitivity);
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(1);
+    // The Cancel button appears while the sweep runs; the sweep stops at the runs in
+    // flight and says so.
+    harness.get_by_label("Cancel").click();
+    harness.run_steps(1);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let view = harness.state().sensitivity();
+    assert!(view.sweep.is_none());
+    assert_eq!(view.problem.as_deref(), Some("the sweep was cancelled"));
+    // A whole sweep, then the advance instead of the tactical diameter: re-ranked from
+    // the same runs.
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(2);
+    let by_diameter = harness.state().sensitivity().sweep.clone().unwrap();
+    harness
+        .state_mut()
+        .sensitivity_mut()
+        .choose(Characteristic::Advance);
+    harness.run_steps(2);
+    let by_advance = harness.state().sensitivity().sweep.clone().unwrap();
+    assert_eq!(by_advance.characteristic, Characteristic::Advance);
+    assert!(!harness.state().sensitivity().is_running());
+    // The same perturbed values, other characteristic values.
+    let k_lr = |s: &quadrant::sensitivity::Sweep| {
+        s.rows
+            .iter()
+            .find(|r| r.key == "rudder.k_LR")
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(
+        k_lr(&by_diameter).plus.coefficient_value,
+        k_lr(&by_advance).plus.coefficient_value
+    );
+    assert_ne!(by_diameter.base, by_advance.base);
+}
+
+#[test]
+fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
+    let mut harness = harness("zigzag:20/20", View::Playback);
+    harness.run_steps(2);
+    assert_eq!(harness.state().playback().cursor.time_s, 0.0);
+    // Panel 2 is the side force against time: click at t = 200 s on its zero line.
+    let at = harness
+        .state()
+        .playback()
+        .to_screen(2, [200.0, 0.0])
+        .unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.event(eframe::egui::Event::PointerButton {
+        pos: at,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: eframe::egui::Modifiers::NONE,
+    });
+    harness.run_steps(2);
+    let t = harness.state().playback().cursor.time_s;
+    // One point of the pointer is well under a second at this plot's scale.
+    assert!((t - 200.0).abs() < 2.0, "cursor at {t} s");
+    // Play at x10: every frame moves the cursor on by 10 simulated seconds per second.
+    harness.get_by_label("Play").click();
+    harness.run_steps(10);
+    let cursor = harness.state().playback().cursor;
+    assert!(cursor.playing);
+    assert!(cursor.time_s > t + 0.5, "{} after {t}", cursor.time_s);
+    // Space pauses; the right arrow steps one second.
+    harness.key_press(eframe::egui::Key::Space);
+    harness.run_steps(1);
+    let paused = harness.state().playback().cursor;
+    assert!(!paused.playing);
+    harness.key_press(eframe::egui::Key::ArrowRight);
+    harness.run_steps(1);
+    let stepped = harness.state().playback().cursor.time_s;
+    assert!((stepped - paused.time_s - 1.0).abs() < 1e-9, "{stepped}");
+    // A coefficient change keeps the cursor where it was.
+    let app = harness.state_mut();
+    let k_lr = index_of(app, "rudder.k_LR");
+    app.session.set_coefficient(k_lr, 2.0);
+    app.session.wait();
+    harness.run_steps(2);
+    assert_eq!(harness.state().playback().cursor.time_s, stepped);
 }

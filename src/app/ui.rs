@@ -10,13 +10,13 @@ use eframe::egui_wgpu::RenderState;
 
 use super::GuiOptions;
 use super::export::{ExportError, ExportFormat};
-use super::export_menu::{ExportMenu, export_view};
+use super::export_menu::{ExportMenu, export_history_csv, export_view};
 use super::paint_callbacks::{self, Backdrop};
 use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{SensitivityView, TrialsView, View, ViewContext, Views};
+use super::views::{PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -65,11 +65,15 @@ impl QuadrantApp {
             session.wait();
         }
         let screenshot_error = ScreenshotOutcome::default();
+        let mut views = Views::default();
+        if let Some(time_s) = options.time_s {
+            views.playback.cursor.time_s = time_s;
+        }
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
-            views: Views::default(),
-            ship_panel: ShipPanel,
+            views,
+            ship_panel: ShipPanel::default(),
             run_panel: RunPanel,
             coefficients: CoefficientPanel::default(),
             export_menu: ExportMenu::default(),
@@ -157,6 +161,25 @@ impl QuadrantApp {
         )
     }
 
+    /// Writes the edited run's history as CSV with the Export menu's sampling.
+    pub fn export_history_csv(&self, path: &Path) -> Result<(), ExportError> {
+        export_history_csv(&self.session, self.export_menu.csv_sample_s, path)
+    }
+
+    /// Where data point `data` of the current view's plot panel `panel` was last shown.
+    pub fn plot_position(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        self.views.get(self.view).to_screen(panel, data)
+    }
+
+    /// The playback view (its time cursor and switches).
+    pub fn playback(&self) -> &PlaybackView {
+        &self.views.playback
+    }
+
+    pub fn playback_mut(&mut self) -> &mut PlaybackView {
+        &mut self.views.playback
+    }
+
     /// The sensitivity explorer (its sweep and chart).
     pub fn sensitivity(&self) -> &SensitivityView {
         &self.views.sensitivity
@@ -170,6 +193,10 @@ impl QuadrantApp {
     /// Blocks until the trials under way have finished, and takes them in (tests).
     pub fn wait_for_trials(&mut self) {
         self.views.trials.wait();
+    }
+
+    pub fn sensitivity_mut(&mut self) -> &mut SensitivityView {
+        &mut self.views.sensitivity
     }
 
     /// Shows the coefficient `key` in the panel: its group opened, the row marked and
@@ -272,6 +299,9 @@ impl eframe::App for QuadrantApp {
         self.status_bar.frame_started(started);
         self.session.poll();
         self.views.sensitivity.poll(&self.session);
+        if let Some(message) = self.export_menu.poll() {
+            self.message = Some(message);
+        }
         let ctx = ui.ctx().clone();
         self.start_screenshot_sweep(&ctx);
         // The panels get no fill of their own: the window is cleared to their colour

@@ -1,12 +1,16 @@
 //! The command line: `quadrant validate`, `spp`, `run`, `sensitivity`, `trials` and `plot`. Every error is one line on
 //! stderr and a non-zero exit status.
 
+#[cfg(feature = "plot")]
+mod animate;
 #[cfg(feature = "app")]
 mod gui;
+mod monte_carlo;
 #[cfg(feature = "plot")]
 mod plot;
 mod run;
 mod sensitivity;
+mod sensitivity_output;
 mod spp;
 mod trials;
 mod validate;
@@ -44,14 +48,21 @@ enum Command {
     /// Simulate one maneuver and print its characteristics.
     Run(run::RunArgs),
     /// Perturb every coefficient by -p % and +p % and rank their effect on one
-    /// characteristic of a maneuver (CSV and a tornado chart).
+    /// characteristic of a maneuver (CSV and a tornado chart), or on all of them.
     Sensitivity(sensitivity::SensitivityArgs),
+    /// Draw every coefficient of the chosen groups around its value, simulate each
+    /// draw, and report the spread of the characteristics and the track.
+    Montecarlo(monte_carlo::MonteCarloArgs),
     /// Run the IMO MSC.137 standard trials, the spiral and the pull-out, and give the
     /// verdict on each criterion.
     Trials(trials::TrialsArgs),
     /// Draw one of the paper's figures, or runs overlaid, as PNG and SVG.
     #[cfg(feature = "plot")]
     Plot(plot::PlotArgs),
+    /// Film a run's playback (ship, forces at their centres of action, pivot point,
+    /// readout) as an animated GIF.
+    #[cfg(feature = "plot")]
+    Animate(animate::AnimateArgs),
     /// Open the desktop app (also what `quadrant` alone does).
     #[cfg(feature = "app")]
     Gui(gui::GuiArgs),
@@ -103,6 +114,20 @@ fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
         spec: text.trim().to_string(),
         maneuver: quadrant::maneuver::Maneuver::parse(text)?,
     })
+}
+
+/// `--duration`, refused above the longest run the history holds.
+fn check_duration(duration_s: Option<f64>) -> Result<Option<f64>, String> {
+    use quadrant::maneuver::MAX_RUN_DURATION_S;
+    match duration_s {
+        Some(d) if d > MAX_RUN_DURATION_S => Err(format!(
+            "--duration {d} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
+        )),
+        Some(d) if !(d > 0.0 && d.is_finite()) => Err(format!(
+            "--duration {d}: give a positive number of seconds up to {MAX_RUN_DURATION_S}"
+        )),
+        _ => Ok(duration_s),
+    }
 }
 
 fn parse_speed(text: &str) -> Result<f64, String> {
@@ -170,7 +195,7 @@ pub fn main() -> ExitCode {
     #[cfg(not(feature = "app"))]
     let Some(command) = cli.command else {
         eprintln!(
-            "error: give a command (validate, spp, run, sensitivity); this build has no desktop app (see --help)"
+            "error: give a command (validate, spp, run, sensitivity, montecarlo); this build has no desktop app (see --help)"
         );
         return ExitCode::from(2);
     };
@@ -179,9 +204,12 @@ pub fn main() -> ExitCode {
         Command::Spp(args) => spp::run(args),
         Command::Run(args) => run::run(args),
         Command::Sensitivity(args) => sensitivity::run(args),
+        Command::Montecarlo(args) => monte_carlo::run(args),
         Command::Trials(args) => trials::run(args),
         #[cfg(feature = "plot")]
         Command::Plot(args) => plot::run(args),
+        #[cfg(feature = "plot")]
+        Command::Animate(args) => animate::run(args),
         #[cfg(feature = "app")]
         Command::Gui(args) => gui::run(args),
     };

@@ -10,14 +10,15 @@ use super::ViewContext;
 use crate::app::plot_view::PlotView;
 use crate::app::run_identity::RunIdentity;
 use crate::app::session::Session;
+use crate::coefficients::edits::{caption, edits, legend_note};
 use crate::model::ship::Ship;
 use crate::plot::figure::{Dash, Figure};
-use crate::plot::figures::{FigureName, LabelledRun, build};
+use crate::plot::figures::{Extent, FigureName, LabelledRun, build};
 use crate::ship::validate::validate;
 
 /// The ship the figures show: the edited one where its values are valid, else the
 /// file's.
-fn edited_ship(session: &Session) -> Ship {
+pub(super) fn edited_ship(session: &Session) -> Ship {
     if validate(&session.edited).is_ok() {
         Ship::from_file(&session.edited)
     } else {
@@ -28,8 +29,12 @@ fn edited_ship(session: &Session) -> Ship {
 /// A figure of the session's runs (trajectory, time histories), each run labelled and
 /// drawn as its identity says: the edited run under the maneuver's name, the file's
 /// values as a grey ghost.
-pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
-    let maneuver = session.editor.label();
+pub fn runs_figure(name: FigureName, session: &Session, extent: Extent) -> Figure {
+    let edits = edits(&session.file, &session.edited);
+    let maneuver = match legend_note(&edits) {
+        Some(note) => format!("{}, {note}", session.editor.label()),
+        None => session.editor.label(),
+    };
     let runs: Vec<LabelledRun> = session
         .runs()
         .map(|(identity, run)| {
@@ -37,10 +42,19 @@ pub fn runs_figure(name: FigureName, session: &Session) -> Figure {
                 RunIdentity::Edited => maneuver.clone(),
                 RunIdentity::FileValues => identity.name().to_owned(),
             };
-            LabelledRun::new(label, run).with_style(identity.style())
+            LabelledRun::new(label, run)
+                .with_style(identity.style())
+                .with_extent(extent)
         })
         .collect();
-    build(name, &edited_ship(session), &runs)
+    let mut figure = build(name, &edited_ship(session), &runs);
+    figure.caption = caption(&edits).unwrap_or_default();
+    figure
+}
+
+/// Every edited coefficient, for a figure's caption; empty when nothing is edited.
+pub fn edited_caption(session: &Session) -> String {
+    caption(&edits(&session.file, &session.edited)).unwrap_or_default()
 }
 
 /// A figure of the ship's forces (Figs. 5-10) from the edited coefficients, with the
@@ -67,15 +81,41 @@ pub fn forces_figure(name: FigureName, session: &Session) -> Figure {
         ghosts.append(&mut panel.series);
         panel.series = ghosts;
     }
+    edited.caption = edited_caption(session);
     edited
 }
+
+/// The "whole run" switch of the trajectory and time views: by default a run is drawn
+/// up to 720 deg of heading change ([`Extent::default`]).
+pub fn whole_run_switch(ui: &mut egui::Ui, whole_run: &mut bool) {
+    ui.checkbox(whole_run, "whole run").on_hover_text(
+        "Draw every second of the run; by default runs are drawn up to 720 deg of heading change (the characteristics always come from the whole run)",
+    );
+}
+
+/// The extent the switch selects.
+pub fn extent(whole_run: bool) -> Extent {
+    if whole_run {
+        Extent::WholeRun
+    } else {
+        Extent::default()
+    }
+}
+
+/// What a plot's figures were built for: the session's revision and the view's own
+/// setting.
+type BuildKey = (u64, u64);
 
 /// A plot and the figures it last showed with the session revision they were built
 /// at (shared, not copied, frame to frame).
 #[derive(Default)]
 pub struct CachedPlot {
     plot: PlotView,
-    built: Option<(u64, Arc<Vec<Figure>>)>,
+    /// The figures with the session revision and the view's own setting they were
+    /// built for.
+    built: Option<(BuildKey, Arc<Vec<Figure>>)>,
+    /// Counts the builds, so that the plot redraws after each.
+    builds: u64,
 }
 
 impl CachedPlot {
@@ -85,23 +125,38 @@ impl CachedPlot {
         session: &Session,
         build: impl FnOnce() -> Vec<Figure>,
     ) -> Arc<Vec<Figure>> {
-        if let Some((revision, figures)) = &self.built
-            && *revision == session.revision
+        self.figures_for(session, 0, build)
+    }
+
+    /// [`Self::figures`] for a view whose own `setting` (a switch) changes them too.
+    pub fn figures_for(
+        &mut self,
+        session: &Session,
+        setting: u64,
+        build: impl FnOnce() -> Vec<Figure>,
+    ) -> Arc<Vec<Figure>> {
+        let key = (session.revision, setting);
+        if let Some((built_for, figures)) = &self.built
+            && *built_for == key
         {
             return Arc::clone(figures);
         }
         let figures = Arc::new(build());
-        self.built = Some((session.revision, Arc::clone(&figures)));
+        self.built = Some((key, Arc::clone(&figures)));
+        self.builds += 1;
         figures
     }
 
     /// Draws `figures` (from [`Self::figures`]) in all the space `ui` has.
     pub fn show(&mut self, ui: &mut egui::Ui, ctx: &ViewContext<'_>, figures: &[Figure]) {
-        self.plot
-            .show(ui, ctx.render_state, figures, ctx.session.revision);
+        self.plot.show(ui, ctx.render_state, figures, self.builds);
     }
 
     pub fn fit(&mut self) {
         self.plot.fit();
+    }
+
+    pub fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
+        self.plot.to_screen(panel, data)
     }
 }

@@ -2,10 +2,11 @@
 //! the plots of runs and of the ship's forces, the characteristics table and the
 //! sensitivity explorer and the standard trials. Each implements [`AppView`]; [`Views`] holds one of each.
 
-mod characteristics;
+pub mod characteristics;
 mod cross_flow;
 mod figures;
 mod forces;
+pub mod playback;
 mod propulsion;
 pub mod sensitivity;
 mod time;
@@ -23,6 +24,7 @@ use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use cross_flow::CrossFlowView;
 pub use forces::{ForcesView, HullFigure};
+pub use playback::PlaybackView;
 pub use propulsion::PropulsionView;
 pub use sensitivity::SensitivityView;
 pub use time::TimeView;
@@ -34,6 +36,7 @@ pub use trials::TrialsView;
 pub enum View {
     Trajectory,
     Time,
+    Playback,
     Forces,
     CrossFlow,
     Propulsion,
@@ -43,9 +46,10 @@ pub enum View {
 }
 
 impl View {
-    pub const ALL: [View; 8] = [
+    pub const ALL: [View; 9] = [
         View::Trajectory,
         View::Time,
+        View::Playback,
         View::Forces,
         View::CrossFlow,
         View::Propulsion,
@@ -59,6 +63,7 @@ impl View {
         match self {
             View::Trajectory => "trajectory",
             View::Time => "time",
+            View::Playback => "playback",
             View::Forces => "forces",
             View::CrossFlow => "crossflow",
             View::Propulsion => "propulsion",
@@ -72,7 +77,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, forces, crossflow, propulsion, characteristics, sensitivity, trials"
+    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity, trials"
 )]
 pub struct UnknownView(pub String);
 
@@ -117,6 +122,12 @@ pub trait AppView {
     }
 
     /// Back to the data's own ranges after panning or zooming.
+    /// Where data point `data` of plot panel `panel` was last shown (for tests that
+    /// point at a curve); None for views without a plot.
+    fn to_screen(&self, _panel: usize, _data: [f64; 2]) -> Option<egui::Pos2> {
+        None
+    }
+
     fn fit(&mut self) {}
 }
 
@@ -125,6 +136,7 @@ pub trait AppView {
 pub struct Views {
     pub trajectory: TrajectoryView,
     pub time: TimeView,
+    pub playback: PlaybackView,
     pub forces: ForcesView,
     pub cross_flow: CrossFlowView,
     pub propulsion: PropulsionView,
@@ -138,6 +150,7 @@ impl Views {
         match view {
             View::Trajectory => &self.trajectory,
             View::Time => &self.time,
+            View::Playback => &self.playback,
             View::Forces => &self.forces,
             View::CrossFlow => &self.cross_flow,
             View::Propulsion => &self.propulsion,
@@ -151,6 +164,7 @@ impl Views {
         match view {
             View::Trajectory => &mut self.trajectory,
             View::Time => &mut self.time,
+            View::Playback => &mut self.playback,
             View::Forces => &mut self.forces,
             View::CrossFlow => &mut self.cross_flow,
             View::Propulsion => &mut self.propulsion,
@@ -185,6 +199,7 @@ mod tests {
             [
                 "Trajectory",
                 "Time histories",
+                "Playback",
                 "Hull forces",
                 "Cross flow",
                 "Propeller and rudder",

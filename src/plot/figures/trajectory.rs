@@ -4,12 +4,14 @@
 
 use std::f64::consts::FRAC_PI_2;
 
+use crate::body_frame::{body_to_drawing, place};
 use crate::model::ship::Ship;
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
 use crate::simulation::history::{Component, History};
 
 use super::LabelledRun;
+use super::extent::{HEADING_OUTLINE_STEP_DEG, heading_outline_times_s, outlines_by_heading};
 
 /// Outline spacings to choose from, in seconds; beyond the last, multiples of 1800 s.
 const NICE_INTERVALS_S: [f64; 22] = [
@@ -64,10 +66,10 @@ impl HullOutline {
     /// The outline placed with midship at (x0, y0) and heading psi, Eqs. (1)-(2), in
     /// plot coordinates [y0, x0] (y0 to the right, x0 up).
     pub fn placed(&self, x0_m: f64, y0_m: f64, psi_rad: f64) -> Vec<[f64; 2]> {
-        let (sin, cos) = psi_rad.sin_cos();
+        let frame = body_to_drawing(x0_m, y0_m, psi_rad);
         self.body_polygon()
             .into_iter()
-            .map(|[x, y]| [y0_m + x * sin + y * cos, x0_m + x * cos - y * sin])
+            .map(|point| place(&frame, point))
             .collect()
     }
 }
@@ -114,13 +116,13 @@ pub fn outline_times_s(history: &History, interval_s: Option<f64>) -> Vec<f64> {
 fn run_outlines(
     history: &History,
     outline: &HullOutline,
-    interval_s: Option<f64>,
+    times_s: &[f64],
     fill: Color,
     color: Color,
 ) -> Vec<Shape> {
-    outline_times_s(history, interval_s)
-        .into_iter()
-        .filter_map(|t| {
+    times_s
+        .iter()
+        .filter_map(|&t| {
             let x0 = history.value_at(Component::X0, t)?;
             let y0 = history.value_at(Component::Y0, t)?;
             let psi = history.value_at(Component::Psi, t)?;
@@ -142,14 +144,14 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
     let mut panel = Panel::new("Trajectory", Axis::new("y0 (m)"), Axis::new("x0 (m)"));
     panel.equal_scale = true;
     panel.legend = LegendPosition::TopLeft;
-    let longest = runs
-        .iter()
-        .map(|r| r.run.history.duration_s())
-        .fold(0.0, f64::max);
+    let drawn: Vec<_> = runs.iter().map(LabelledRun::drawn_history).collect();
+    let by_heading = outlines_by_heading(drawn.iter().map(|h| h.as_ref()));
+    let longest = drawn.iter().map(|h| h.duration_s()).fold(0.0, f64::max);
     let interval = outline_interval_s(longest);
-    for (i, labelled) in runs.iter().enumerate() {
-        let history = &labelled.run.history;
-        panel.series.push(Series {
+    let step_rad = HEADING_OUTLINE_STEP_DEG.to_radians();
+    for (i, (labelled, history)) in runs.iter().zip(&drawn).enumerate() {
+        let history = history.as_ref();
+        let series = Series {
             label: labelled.label.clone(),
             points: history
                 .samples
@@ -157,13 +159,23 @@ pub fn figure(runs: &[LabelledRun], outline: HullOutline) -> Figure {
                 .map(|s| [s.state.y0_m, s.state.x0_m])
                 .collect(),
             style: labelled.style.line(i),
-        });
+        };
+        let times_s = history.samples.iter().map(|s| s.time_s).collect();
+        panel.push_timed_series(series, times_s);
         let (fill, color) = (labelled.style.outline_fill(i), labelled.style.color(i));
+        let times = if by_heading {
+            heading_outline_times_s(history, step_rad)
+        } else {
+            outline_times_s(history, interval)
+        };
         panel
             .shapes
-            .extend(run_outlines(history, &outline, interval, fill, color));
+            .extend(run_outlines(history, &outline, &times, fill, color));
     }
     let title = match interval {
+        _ if by_heading => format!(
+            "Trajectories (ship outlines every {HEADING_OUTLINE_STEP_DEG} deg of heading change and at the end)"
+        ),
         Some(s) => format!("Trajectories (ship outlines every {s} s and at the end)"),
         None => "Trajectories".to_string(),
     };

@@ -68,6 +68,10 @@ impl Layout {
     }
 }
 
+/// How far category names under an x axis are turned from the horizontal, so that
+/// long names side by side do not overlap.
+const X_CATEGORY_SLANT_DEG: f64 = 35.0;
+
 /// Sizes in pixels at the canvas's scale.
 struct Metrics {
     scale: f64,
@@ -245,10 +249,24 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         0.0,
     );
 
+    let caption_height = if figure.caption.is_empty() {
+        0.0
+    } else {
+        1.8 * m.label_px
+    };
+    text(
+        &mut items,
+        &figure.caption,
+        [0.5 * width, height - 0.6 * m.label_px],
+        fitting_size(&figure.caption, m.label_px, 0.96 * width),
+        Anchor::Middle,
+        0.0,
+    );
+
     let columns = figure.columns.max(1);
     let rows = figure.rows().max(1);
     let cell_width = width / columns as f64;
-    let cell_height = (height - title_height) / rows as f64;
+    let cell_height = (height - title_height - caption_height) / rows as f64;
     // A single column of panels over the same x quantity shares its x axis: one range,
     // and tick labels only under the bottom panel (the stacked time histories).
     let shared_x = columns == 1
@@ -278,8 +296,15 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
         } else {
             2.0 * m.panel_title_px
         };
+        // Category names under the x axis are slanted: room for the widest.
+        let slanted_height = panel
+            .x
+            .categories
+            .iter()
+            .map(|(_, name)| text_width(name, m.tick_px) * X_CATEGORY_SLANT_DEG.to_radians().sin())
+            .fold(0.0, f64::max);
         let bottom_margin = if show_x_labels {
-            2.0 * m.tick_px + 2.2 * m.label_px
+            2.0 * m.tick_px + 2.2 * m.label_px + slanted_height
         } else {
             8.0 * s
         };
