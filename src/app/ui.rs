@@ -231,24 +231,18 @@ impl QuadrantApp {
         self.coefficients.ui(ui, &mut self.session);
     }
 
-    /// The view tabs, the view's own controls, "Fit" and the Export menu.
+    /// The view tabs on one row; under them the Export menu, "Fit" and the view's own
+    /// controls, on a row of their own so that nine tabs never push them out of a
+    /// 1280 px window.
     fn tabs(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             for view in View::ALL {
                 let title = self.views.get(view).title();
                 ui.selectable_value(&mut self.view, view, title);
             }
-            ui.separator();
+        });
+        ui.horizontal(|ui| {
             let view = self.views.get_mut(self.view);
-            view.toolbar(ui);
-            if view.has_plot()
-                && ui
-                    .button("Fit")
-                    .on_hover_text("fit to data (or double-click the plot)")
-                    .clicked()
-            {
-                view.fit();
-            }
             let stem = self.view.name();
             let session = &self.session;
             let export_menu = &mut self.export_menu;
@@ -259,6 +253,16 @@ impl QuadrantApp {
             if message.is_some() {
                 self.message = message;
             }
+            if view.has_plot()
+                && ui
+                    .button("Fit")
+                    .on_hover_text("fit to data (or double-click the plot)")
+                    .clicked()
+            {
+                view.fit();
+            }
+            ui.separator();
+            view.toolbar(ui);
         });
     }
 
