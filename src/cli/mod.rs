@@ -151,6 +151,21 @@ fn load_ship_file_or_tanker(path: Option<&Path>) -> Result<ShipFile, String> {
     .map_err(|e| e.to_string())
 }
 
+/// A bar on stderr while the runs of `command` go, hidden when stderr is not a
+/// terminal.
+fn progress_bar(command: &str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(0);
+    let template = format!("{command} {{bar:40}} {{pos}}/{{len}} runs, {{elapsed}}");
+    if let Ok(style) = indicatif::ProgressStyle::with_template(&template) {
+        bar.set_style(style);
+    }
+    bar
+}
+
 /// Pretty JSON with a final newline.
 fn to_json(value: &impl serde::Serialize) -> Result<String, String> {
     let text =

@@ -4,11 +4,8 @@
 //! samples as CSV, and the tracks' envelope with histograms as a figure. The same
 //! seed gives byte-identical output.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
-
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
 use quadrant::atomic_write::write_atomically;
@@ -139,7 +136,7 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     };
     ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
         .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
-    let bar = progress_bar();
+    let bar = super::progress_bar("montecarlo");
     let study = monte_carlo(
         &file,
         &setup,
@@ -178,19 +175,6 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     } else {
         Ok(table(&study, &context))
     }
-}
-
-fn progress_bar() -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(0);
-    if let Ok(style) =
-        ProgressStyle::with_template("montecarlo {bar:40} {pos}/{len} runs, {elapsed}")
-    {
-        bar.set_style(style);
-    }
-    bar
 }
 
 fn cell(value: Option<f64>) -> String {

@@ -4,11 +4,8 @@
 //! matrix of every characteristic (a table, CSV, JSON, heat map). Ctrl-C stops the
 //! sweep cleanly.
 
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
-
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
@@ -95,7 +92,7 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
     };
     ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
         .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
-    let bar = progress_bar();
+    let bar = super::progress_bar("sensitivity");
     let progress = |_: usize, total: usize| {
         bar.set_length(total as u64);
         bar.inc(1);
@@ -165,18 +162,4 @@ fn write_figure(
         args.svg.as_deref(),
     )
     .map_err(|e| e.to_string())
-}
-
-/// A bar on stderr while the runs go, hidden when stderr is not a terminal.
-fn progress_bar() -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(0);
-    if let Ok(style) =
-        ProgressStyle::with_template("sensitivity {bar:40} {pos}/{len} runs, {elapsed}")
-    {
-        bar.set_style(style);
-    }
-    bar
 }

@@ -83,7 +83,7 @@ pub struct Envelope {
 
 impl MonteCarlo {
     /// The values of characteristic `index` over the samples that reach it.
-    fn values_of(&self, index: usize) -> Vec<f64> {
+    pub fn values_of(&self, index: usize) -> Vec<f64> {
         self.samples
             .iter()
             .filter_map(|s| {

@@ -45,6 +45,26 @@ pub enum LeftOutReason {
     Dimension,
 }
 
+/// What was not swept, for a chart's caption: "; 2 at 0 not swept; main dimensions
+/// not swept", or nothing.
+pub fn left_out_summary(left_out: &[LeftOut]) -> String {
+    let mut text = String::new();
+    let zero = left_out
+        .iter()
+        .filter(|l| l.reason == LeftOutReason::Zero)
+        .count();
+    if zero > 0 {
+        text += &format!("; {zero} at 0 not swept");
+    }
+    if left_out
+        .iter()
+        .any(|l| l.reason == LeftOutReason::Dimension)
+    {
+        text += "; main dimensions not swept";
+    }
+    text
+}
+
 /// One perturbed run: its coefficient value and its characteristics (in the order of
 /// [`SweepRuns::characteristics`]), or why it failed.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,7 +5,7 @@
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Shape};
 use crate::sensitivity::matrix::Matrix;
-use crate::sensitivity::runs::LeftOutReason;
+use crate::sensitivity::runs::left_out_summary;
 
 /// The rows a heat map shows unless told otherwise.
 pub const DEFAULT_ROWS: usize = 25;
@@ -108,27 +108,12 @@ pub fn figure(matrix: &Matrix, context: &str, rows: usize) -> Figure {
 
 /// The perturbation, the scale, and what is not shown.
 fn caption(matrix: &Matrix, count: usize, limit: f64) -> String {
-    let mut text = format!(
+    let text = format!(
         "E = (dy/y)/(dc/c) from ±{} % runs: blue negative, white 0, red positive, full colour at |E| = {limit} (grey: not computed); the {count} of {} coefficients with the largest |E|",
         matrix.percent,
         matrix.rows.len()
     );
-    let zero = matrix
-        .left_out
-        .iter()
-        .filter(|l| l.reason == LeftOutReason::Zero)
-        .count();
-    if zero > 0 {
-        text += &format!("; {zero} at 0 not swept");
-    }
-    if matrix
-        .left_out
-        .iter()
-        .any(|l| l.reason == LeftOutReason::Dimension)
-    {
-        text += "; main dimensions not swept";
-    }
-    text
+    text + &left_out_summary(&matrix.left_out)
 }
 
 /// The (row, column) of the cell under data point `point` of the map built by

@@ -73,19 +73,7 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
         .characteristics
         .iter()
         .position(|c| *c == characteristic)?;
-    let mut values: Vec<f64> = study
-        .samples
-        .iter()
-        .filter_map(|s| {
-            s.outcome
-                .as_ref()
-                .ok()?
-                .characteristics
-                .get(index)
-                .copied()
-                .flatten()
-        })
-        .collect();
+    let mut values = study.values_of(index);
     values.sort_by(f64::total_cmp);
     let (low, high) = (*values.first()?, *values.last()?);
     let width = if high > low {

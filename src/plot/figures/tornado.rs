@@ -5,7 +5,7 @@
 
 use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Figure, LegendPosition, LineStyle, Panel, Series, Shape};
-use crate::sensitivity::runs::LeftOutReason;
+use crate::sensitivity::runs::left_out_summary;
 use crate::sensitivity::{SensitivityRow, Sweep};
 
 use super::style;
@@ -143,22 +143,7 @@ fn caption(sweep: &Sweep, count: usize) -> String {
     if failed > 0 {
         text += &format!("; {failed} not computable");
     }
-    let zero = sweep
-        .left_out
-        .iter()
-        .filter(|l| l.reason == LeftOutReason::Zero)
-        .count();
-    if zero > 0 {
-        text += &format!("; {zero} at 0 not swept");
-    }
-    if sweep
-        .left_out
-        .iter()
-        .any(|l| l.reason == LeftOutReason::Dimension)
-    {
-        text += "; main dimensions not swept";
-    }
-    text
+    text + &left_out_summary(&sweep.left_out)
 }
 
 /// The row under data point `point` of the chart built by [`figure`] with the same
@@ -194,7 +179,7 @@ mod tests {
     use crate::condition::Condition;
     use crate::plot::layout::layout;
     use crate::sensitivity::Side;
-    use crate::sensitivity::runs::{LeftOut, RunFailure};
+    use crate::sensitivity::runs::{LeftOut, LeftOutReason, RunFailure};
 
     fn row(
         symbol: &str,
