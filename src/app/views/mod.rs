@@ -3,14 +3,12 @@
 //! sensitivity explorer and the standard trials. Each implements [`AppView`]; [`Views`] holds one of each.
 
 pub mod characteristics;
-mod cross_flow;
+mod curves_view;
 mod figures;
 mod forces;
 pub mod playback;
-mod propulsion;
+mod runs_view;
 pub mod sensitivity;
-mod time;
-mod trajectory;
 mod trials;
 
 use std::sync::Arc;
@@ -22,13 +20,11 @@ use thiserror::Error;
 use super::session::Session;
 use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
-pub use cross_flow::CrossFlowView;
+pub use curves_view::CurvesView;
 pub use forces::{ForcesView, HullFigure};
 pub use playback::PlaybackView;
-pub use propulsion::PropulsionView;
+pub use runs_view::RunsView;
 pub use sensitivity::SensitivityView;
-pub use time::TimeView;
-pub use trajectory::TrajectoryView;
 pub use trials::TrialsView;
 
 /// Which view is shown (the tabs, and `quadrant gui --view`).
@@ -132,17 +128,32 @@ pub trait AppView {
 }
 
 /// One of each view.
-#[derive(Default)]
 pub struct Views {
-    pub trajectory: TrajectoryView,
-    pub time: TimeView,
+    pub trajectory: RunsView,
+    pub time: RunsView,
     pub playback: PlaybackView,
     pub forces: ForcesView,
-    pub cross_flow: CrossFlowView,
-    pub propulsion: PropulsionView,
+    pub cross_flow: CurvesView,
+    pub propulsion: CurvesView,
     pub characteristics: CharacteristicsView,
     pub sensitivity: SensitivityView,
     pub trials: TrialsView,
+}
+
+impl Default for Views {
+    fn default() -> Self {
+        Self {
+            trajectory: RunsView::trajectory(),
+            time: RunsView::time(),
+            playback: PlaybackView::default(),
+            forces: ForcesView::default(),
+            cross_flow: CurvesView::cross_flow(),
+            propulsion: CurvesView::propulsion(),
+            characteristics: CharacteristicsView,
+            sensitivity: SensitivityView::default(),
+            trials: TrialsView::default(),
+        }
+    }
 }
 
 impl Views {

@@ -1,5 +1,7 @@
-//! The trajectory view: the edited run's track with the hull's outlines, the file's
-//! values as a ghost behind it.
+//! The views of the session's runs drawn as one figure each: the trajectory (the
+//! edited run's track with the hull's outlines) and the time histories (rudder,
+//! heading, yaw rate, speed, drift and shaft rate against time), the file's values as
+//! a ghost behind the edited run.
 
 use std::sync::Arc;
 
@@ -11,16 +13,36 @@ use crate::app::session::Session;
 use crate::plot::figure::Figure;
 use crate::plot::figures::FigureName;
 
-#[derive(Default)]
-pub struct TrajectoryView {
+pub struct RunsView {
+    title: &'static str,
+    figure: FigureName,
     plot: CachedPlot,
     /// Draw the whole run instead of up to 720 deg of heading change.
     pub whole_run: bool,
 }
 
-impl AppView for TrajectoryView {
+impl RunsView {
+    fn new(title: &'static str, figure: FigureName) -> Self {
+        Self {
+            title,
+            figure,
+            plot: CachedPlot::default(),
+            whole_run: false,
+        }
+    }
+
+    pub fn trajectory() -> Self {
+        Self::new("Trajectory", FigureName::Trajectory)
+    }
+
+    pub fn time() -> Self {
+        Self::new("Time histories", FigureName::Timeseries)
+    }
+}
+
+impl AppView for RunsView {
     fn title(&self) -> &'static str {
-        "Trajectory"
+        self.title
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
@@ -29,13 +51,9 @@ impl AppView for TrajectoryView {
     }
 
     fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
-        let whole_run = self.whole_run;
+        let (whole_run, figure) = (self.whole_run, self.figure);
         self.plot.figures_for(session, u64::from(whole_run), || {
-            vec![runs_figure(
-                FigureName::Trajectory,
-                session,
-                extent(whole_run),
-            )]
+            vec![runs_figure(figure, session, extent(whole_run))]
         })
     }
 
