@@ -105,13 +105,31 @@ fn animate_writes_a_gif_of_the_expected_frames() {
         .read_info(std::fs::File::open(&path).unwrap())
         .unwrap();
     assert_eq!((decoder.width(), decoder.height()), (320, 240));
+    // Each frame after the first holds only what changed: lay it over the last, as a
+    // viewer does, and keep what is shown.
+    let mut shown = vec![0u8; 320 * 240 * 4];
     let mut frames: Vec<Vec<u8>> = Vec::new();
     while let Some(frame) = decoder.read_next_frame().unwrap() {
-        assert_eq!((frame.width, frame.height), (320, 240));
+        if frames.is_empty() {
+            assert_eq!((frame.width, frame.height), (320, 240));
+        }
         // 5 frames a second: 20 hundredths each.
         assert_eq!(frame.delay, 20);
-        frames.push(frame.buffer.to_vec());
+        let (left, top, w) = (
+            frame.left as usize,
+            frame.top as usize,
+            frame.width as usize,
+        );
+        for (k, pixel) in frame.buffer.chunks(4).enumerate() {
+            if pixel[3] != 0 {
+                let at = ((top + k / w) * 320 + left + k % w) * 4;
+                shown[at..at + 4].copy_from_slice(pixel);
+            }
+        }
+        frames.push(shown.clone());
     }
+    // The first frame is the paper, opaque everywhere.
+    assert!(frames[0].chunks(4).all(|p| p[3] == 255));
     // 120 s at 60 simulated seconds per second and 5 fps: a frame every 12 s, 0 to 120.
     assert_eq!(frames.len(), 11);
     for pair in frames.windows(2) {

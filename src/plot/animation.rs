@@ -1,6 +1,7 @@
 //! A run's playback as an animated GIF: the playback figures rendered offscreen frame
-//! by frame (the same drawing as the app's playback view), quantized to a palette per
-//! frame by the gif crate (on all cores), and written atomically.
+//! by frame (the same drawing as the app's playback view), mapped to one palette for
+//! the whole film, each frame stored as its change from the last (`film_palette`),
+//! compressed on all cores and written atomically.
 
 use std::path::{Path, PathBuf};
 
@@ -9,6 +10,7 @@ use thiserror::Error;
 
 use super::figures::LabelledRun;
 use super::figures::playback::{PlaybackOptions, figures};
+use super::film_palette::{FilmPalette, delta_frame};
 use super::layout::layout_row;
 use super::offscreen::{OffscreenRenderer, RenderError};
 use super::tessellate::tessellate;
@@ -19,9 +21,6 @@ use crate::model::ship::Ship;
 pub const FPS_RANGE: std::ops::RangeInclusive<f64> = 1.0..=50.0;
 /// Simulated seconds per second of animation accepted.
 pub const SPEEDUP_RANGE: std::ops::RangeInclusive<f64> = 1.0..=1000.0;
-/// The gif crate's quantizer speed (1 best .. 30 fastest); 10 keeps the thin lines'
-/// colours while a 600-frame film still encodes in seconds.
-const QUANTIZER_SPEED: i32 = 10;
 
 /// What to film.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -95,33 +94,44 @@ pub fn gif_bytes(
     let encode = |e: gif::EncodingError| AnimationError::Encode(e.to_string());
     let delay = (100.0 / spec.fps).round() as u16;
     let mut renderer = OffscreenRenderer::new()?;
+    let mut render = |t: f64| -> Result<Vec<u8>, AnimationError> {
+        let shown = figures(ship, run, ghost, &PlaybackOptions::at(t));
+        let placed = layout_row(&shown, width, height);
+        Ok(renderer.render(&tessellate(&placed.scene))?.pixels)
+    };
+    // The first, middle and last frames show every colour the film will use.
+    let (first, last) = (times[0], times[times.len() - 1]);
+    let samples = [render(first)?, render(0.5 * (first + last))?, render(last)?];
+    let palette = FilmPalette::learn(&samples.each_ref().map(Vec::as_slice));
     let mut bytes = Vec::new();
     {
-        let mut encoder = gif::Encoder::new(&mut bytes, w, h, &[]).map_err(encode)?;
+        let mut encoder = gif::Encoder::new(&mut bytes, w, h, palette.rgb()).map_err(encode)?;
         encoder.set_repeat(gif::Repeat::Infinite).map_err(encode)?;
-        // Render a few frames, quantize them on all cores, write them, go on: the
-        // frames in memory stay few however long the film.
+        // Render a few frames, map and compress them on all cores, write them, go on:
+        // the frames in memory stay few however long the film.
         let chunk = 4 * rayon::current_num_threads().max(1);
         let (mut done, total) = (0, times.len());
+        let mut previous: Option<Vec<u8>> = None;
         for times in times.chunks(chunk) {
             let mut images = Vec::with_capacity(times.len());
             for t in times {
-                let shown = figures(ship, run, ghost, &PlaybackOptions::at(*t));
-                let placed = layout_row(&shown, width, height);
-                images.push(renderer.render(&tessellate(&placed.scene))?.pixels);
+                images.push(render(*t)?);
                 done += 1;
                 progress(done, total);
             }
-            let frames: Vec<gif::Frame<'static>> = images
-                .into_par_iter()
-                .map(|mut pixels| {
-                    let mut frame = gif::Frame::from_rgba_speed(w, h, &mut pixels, QUANTIZER_SPEED);
-                    frame.delay = delay;
-                    frame
-                })
-                .collect();
+            let indexed: Vec<Vec<u8>> = images.par_iter().map(|p| palette.indices(p)).collect();
+            let mut frames = Vec::with_capacity(indexed.len());
+            for current in indexed {
+                let mut frame = delta_frame(previous.as_deref(), &current, w, h);
+                frame.delay = delay;
+                frames.push(frame);
+                previous = Some(current);
+            }
+            frames
+                .par_iter_mut()
+                .for_each(gif::Frame::make_lzw_pre_encoded);
             for frame in &frames {
-                encoder.write_frame(frame).map_err(encode)?;
+                encoder.write_lzw_pre_encoded_frame(frame).map_err(encode)?;
             }
         }
     }

@@ -10,6 +10,7 @@ pub mod dash;
 pub mod export;
 pub mod figure;
 pub mod figures;
+pub mod film_palette;
 pub mod font;
 pub mod gpu;
 pub mod layout;
