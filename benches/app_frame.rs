@@ -204,8 +204,8 @@ fn drag_frames(c: &mut Criterion) {
 }
 
 /// A playback frame while playing the 20/20 zigzag at x10 (target 16 ms): the cursor
-/// moves on, the playback figures are rebuilt, laid out, tessellated and drawn (fine,
-/// as no button is held), and the window painted. From the end it starts again.
+/// moves on, the playback figures are rebuilt, laid out, tessellated and drawn (fast,
+/// one sample, as while a slider is dragged), and the window painted. From the end it starts again.
 fn playback_frames(c: &mut Criterion) {
     let mut group = c.benchmark_group("app frame while playing, 1280x800");
     group.sample_size(20);
@@ -221,7 +221,7 @@ fn playback_frames(c: &mut Criterion) {
     let window = Window::new(&harness);
     group.bench_function("playback, zigzag 20/20 at x10", |b| {
         b.iter(|| {
-            let cursor = &mut harness.state_mut().playback_mut().cursor;
+            let cursor = harness.state_mut().cursor_mut();
             if !cursor.playing {
                 cursor.time_s = 0.0;
                 cursor.playing = true;

@@ -523,7 +523,7 @@ fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs
 fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
     let mut harness = harness("zigzag:20/20", View::Playback);
     harness.run_steps(2);
-    assert_eq!(harness.state().playback().cursor.time_s, 0.0);
+    assert_eq!(harness.state().cursor().time_s, 0.0);
     // Panel 2 is the side force against time: click at t = 200 s on its zero line.
     let at = harness
         .state()
@@ -541,23 +541,23 @@ fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
         modifiers: eframe::egui::Modifiers::NONE,
     });
     harness.run_steps(2);
-    let t = harness.state().playback().cursor.time_s;
+    let t = harness.state().cursor().time_s;
     // One point of the pointer is well under a second at this plot's scale.
     assert!((t - 200.0).abs() < 2.0, "cursor at {t} s");
     // Play at x10: every frame moves the cursor on by 10 simulated seconds per second.
     harness.get_by_label("Play").click();
     harness.run_steps(10);
-    let cursor = harness.state().playback().cursor;
+    let cursor = harness.state().cursor();
     assert!(cursor.playing);
     assert!(cursor.time_s > t + 0.5, "{} after {t}", cursor.time_s);
     // Space pauses; the right arrow steps one second.
     harness.key_press(eframe::egui::Key::Space);
     harness.run_steps(1);
-    let paused = harness.state().playback().cursor;
+    let paused = harness.state().cursor();
     assert!(!paused.playing);
     harness.key_press(eframe::egui::Key::ArrowRight);
     harness.run_steps(1);
-    let stepped = harness.state().playback().cursor.time_s;
+    let stepped = harness.state().cursor().time_s;
     assert!((stepped - paused.time_s - 1.0).abs() < 1e-9, "{stepped}");
     // A coefficient change keeps the cursor where it was.
     let app = harness.state_mut();
@@ -565,5 +565,56 @@ fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
     app.session.set_coefficient(k_lr, 2.0);
     app.session.wait();
     harness.run_steps(2);
-    assert_eq!(harness.state().playback().cursor.time_s, stepped);
+    assert_eq!(harness.state().cursor().time_s, stepped);
+}
+
+#[test]
+fn the_time_histories_and_trajectory_share_the_playback_cursor() {
+    let mut harness = harness("zigzag:20/20", View::Time);
+    harness.run_steps(2);
+    // Panel 0 is the rudder angle against time: click at t = 150 s on its zero line.
+    let at = harness.state().plot_position(0, [150.0, 0.0]).unwrap();
+    harness.hover_at(at);
+    harness.run_steps(1);
+    harness.drag_at(at);
+    harness.run_steps(1);
+    harness.event(eframe::egui::Event::PointerButton {
+        pos: at,
+        button: eframe::egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: eframe::egui::Modifiers::NONE,
+    });
+    harness.run_steps(2);
+    let t = harness.state().cursor().time_s;
+    assert!((t - 150.0).abs() < 2.0, "cursor at {t} s");
+    // Every time plot has the cursor's line at t, the last series of each panel.
+    let figures = harness.state_mut().current_figures();
+    assert_eq!(figures[0].panels.len(), 6);
+    for panel in &figures[0].panels {
+        let line = panel.series.last().unwrap();
+        assert_eq!(line.points.len(), 2);
+        assert_eq!((line.points[0][0], line.points[1][0]), (t, t));
+    }
+    // The trajectory draws the hull where the ship is then, in the cursor's colour:
+    // its outline spans one ship length around the position.
+    harness.state_mut().view = View::Trajectory;
+    harness.run_steps(2);
+    let edited = quadrant::app::run_identity::RunIdentity::Edited;
+    let run = harness.state().session.run(edited).unwrap().history.clone();
+    let instant = quadrant::playback::instant_at(&run, t).unwrap();
+    let figures = harness.state_mut().current_figures();
+    let hull = figures[0].panels[0].shapes.last().unwrap();
+    assert_eq!(hull.fill, quadrant::plot::figures::style::CURSOR);
+    let (y0, x0) = (instant.state.y0_m, instant.state.x0_m);
+    let farthest = hull
+        .points
+        .iter()
+        .map(|p| (p[0] - y0).hypot(p[1] - x0))
+        .fold(0.0, f64::max);
+    // The tanker is 290 m long: its ends lie about half of it from midship.
+    assert!((farthest - 145.0).abs() < 5.0, "{farthest} m");
+    // The playback view opens at the same instant.
+    harness.state_mut().view = View::Playback;
+    harness.run_steps(2);
+    assert_eq!(harness.state().cursor().time_s, t);
 }

@@ -1,6 +1,7 @@
 //! The desktop app: egui around the simulation core, a slider for every coefficient,
 //! live re-simulation against a ghost of the file's values, and exports through rfd.
 
+pub mod cursor_controls;
 mod export;
 mod export_menu;
 mod paint_callbacks;

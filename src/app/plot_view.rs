@@ -31,9 +31,13 @@ pub struct PlotView {
     needs_fine: bool,
     /// Where the plot was last shown, in points, and the pixels per point then.
     shown_at: Option<(egui::Rect, f64)>,
-    /// A drag moves a time cursor instead of panning: [`Self::show_indexed`] then
-    /// reports the pointer while it is dragged as well as when it clicks.
+    /// A drag moves a time cursor instead of panning (the right button pans then):
+    /// [`Self::show_indexed`] reports the pointer while it is dragged as well as when
+    /// it clicks.
     pub scrubbing: bool,
+    /// The figures change every frame (a playback running): draw fast frames, as
+    /// during a drag, and the fine one once it stops.
+    pub moving: bool,
 }
 
 impl PlotView {
@@ -129,7 +133,7 @@ impl PlotView {
         let key = (revision, size, self.zoom_revision);
         let changed = self.drawn != Some(key) || self.placed.is_none();
         // A held button is a drag (of a slider or of this plot): draw fast until release.
-        let interacting = ui.input(|i| i.pointer.any_down());
+        let interacting = self.moving || ui.input(|i| i.pointer.any_down());
         if let Some(render_state) = render_state
             && (changed || (self.needs_fine && !interacting))
         {
@@ -178,7 +182,8 @@ impl PlotView {
                     });
                 });
         }
-        let hit = response.clicked() || (self.scrubbing && response.dragged());
+        let hit = response.clicked()
+            || (self.scrubbing && response.dragged_by(egui::PointerButton::Primary));
         let pointer = response.interact_pointer_pos().filter(|_| hit)?;
         let (index, panel) = self.panel_at(to_px(pointer))?;
         Some((index, panel.to_data(to_px(pointer))))
@@ -205,7 +210,13 @@ impl PlotView {
             y: panel.y_range,
         });
         let mut next = current;
-        if response.dragged() && !self.scrubbing {
+        // Where a drag moves the time cursor, the right button pans.
+        let panning = if self.scrubbing {
+            response.dragged_by(egui::PointerButton::Secondary)
+        } else {
+            response.dragged()
+        };
+        if panning {
             let delta = response.drag_delta();
             let here = panel.to_data(to_px(pointer));
             let before = panel.to_data(to_px(pointer - delta));

@@ -16,6 +16,7 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
+use super::time_cursor::TimeCursor;
 use super::views::{PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
@@ -25,6 +26,8 @@ pub struct QuadrantApp {
     /// The view shown.
     pub view: View,
     views: Views,
+    /// The run's one time cursor (playback, time histories, trajectory).
+    cursor: TimeCursor,
     ship_panel: ShipPanel,
     run_panel: RunPanel,
     coefficients: CoefficientPanel,
@@ -65,14 +68,16 @@ impl QuadrantApp {
             session.wait();
         }
         let screenshot_error = ScreenshotOutcome::default();
-        let mut views = Views::default();
-        if let Some(time_s) = options.time_s {
-            views.playback.cursor.time_s = time_s;
-        }
+        let views = Views::default();
+        let cursor = TimeCursor {
+            time_s: options.time_s.unwrap_or(0.0),
+            ..TimeCursor::default()
+        };
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
             views,
+            cursor,
             ship_panel: ShipPanel::default(),
             run_panel: RunPanel,
             coefficients: CoefficientPanel::default(),
@@ -171,13 +176,22 @@ impl QuadrantApp {
         self.views.get(self.view).to_screen(panel, data)
     }
 
-    /// The playback view (its time cursor and switches).
+    /// The playback view (its switches).
     pub fn playback(&self) -> &PlaybackView {
         &self.views.playback
     }
 
     pub fn playback_mut(&mut self) -> &mut PlaybackView {
         &mut self.views.playback
+    }
+
+    /// The run's time cursor, which the playback, time and trajectory views share.
+    pub fn cursor(&self) -> TimeCursor {
+        self.cursor
+    }
+
+    pub fn cursor_mut(&mut self) -> &mut TimeCursor {
+        &mut self.cursor
     }
 
     /// The sensitivity explorer (its sweep and chart).
@@ -271,6 +285,7 @@ impl QuadrantApp {
             session: &self.session,
             render_state: self.render_state.as_ref(),
             select_coefficient: None,
+            cursor: &mut self.cursor,
         };
         self.views.get_mut(self.view).ui(ui, &mut ctx);
         if let Some(key) = ctx.select_coefficient {

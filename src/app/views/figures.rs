@@ -2,6 +2,7 @@
 //! styled by their identity, the file's curves in grey behind the edited ones), and a
 //! plot that rebuilds its figures only when the session's revision changes.
 
+use std::hash::{DefaultHasher, Hash, Hasher};
 use std::sync::Arc;
 
 use eframe::egui;
@@ -102,8 +103,8 @@ pub fn extent(whole_run: bool) -> Extent {
     }
 }
 
-/// What a plot's figures were built for: the session's revision and the view's own
-/// setting.
+/// What a plot's figures were built for: the session's revision and a hash of the
+/// view's own settings.
 type BuildKey = (u64, u64);
 
 /// A plot and the figures it last showed with the session revision they were built
@@ -125,17 +126,20 @@ impl CachedPlot {
         session: &Session,
         build: impl FnOnce() -> Vec<Figure>,
     ) -> Arc<Vec<Figure>> {
-        self.figures_for(session, 0, build)
+        self.figures_for(session, (), build)
     }
 
-    /// [`Self::figures`] for a view whose own `setting` (a switch) changes them too.
+    /// [`Self::figures`] for a view whose own `setting` (switches, the time cursor)
+    /// changes them too.
     pub fn figures_for(
         &mut self,
         session: &Session,
-        setting: u64,
+        setting: impl Hash,
         build: impl FnOnce() -> Vec<Figure>,
     ) -> Arc<Vec<Figure>> {
-        let key = (session.revision, setting);
+        let mut hasher = DefaultHasher::new();
+        setting.hash(&mut hasher);
+        let key = (session.revision, hasher.finish());
         if let Some((built_for, figures)) = &self.built
             && *built_for == key
         {
@@ -147,9 +151,23 @@ impl CachedPlot {
         figures
     }
 
+    /// Whether a drag moves a time cursor (reported by [`Self::show`]) instead of
+    /// panning, and whether the figures change every frame (draw fast ones).
+    pub fn set_cursor_mode(&mut self, scrubbing: bool, moving: bool) {
+        self.plot.scrubbing = scrubbing;
+        self.plot.moving = moving;
+    }
+
     /// Draws `figures` (from [`Self::figures`]) in all the space `ui` has.
-    pub fn show(&mut self, ui: &mut egui::Ui, ctx: &ViewContext<'_>, figures: &[Figure]) {
-        self.plot.show(ui, ctx.render_state, figures, self.builds);
+    /// Returns the data point clicked (or, scrubbing, dragged) and its panel.
+    pub fn show(
+        &mut self,
+        ui: &mut egui::Ui,
+        ctx: &ViewContext<'_>,
+        figures: &[Figure],
+    ) -> Option<(usize, [f64; 2])> {
+        self.plot
+            .show_indexed(ui, ctx.render_state, figures, self.builds)
     }
 
     pub fn fit(&mut self) {

@@ -18,6 +18,7 @@ use eframe::egui_wgpu::RenderState;
 use thiserror::Error;
 
 use super::session::Session;
+use super::time_cursor::TimeCursor;
 use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use curves_view::CurvesView;
@@ -94,6 +95,8 @@ pub struct ViewContext<'a> {
     pub render_state: Option<&'a RenderState>,
     /// Set by a view to show this coefficient in the panel (a tornado bar clicked).
     pub select_coefficient: Option<String>,
+    /// The one time cursor of the run, shared by the views that show it.
+    pub cursor: &'a mut TimeCursor,
 }
 
 /// One view of the central panel.

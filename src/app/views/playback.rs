@@ -11,10 +11,10 @@ use eframe::egui;
 
 use super::figures::edited_ship;
 use super::{AppView, ViewContext};
+use crate::app::cursor_controls::{keys, run_duration_s, tick, transport};
 use crate::app::plot_view::PlotView;
 use crate::app::run_identity::RunIdentity;
 use crate::app::session::Session;
-use crate::app::time_cursor::{SPEEDS, TimeCursor};
 use crate::playback::Mechanism;
 use crate::plot::figure::Figure;
 use crate::plot::figures::LabelledRun;
@@ -28,7 +28,8 @@ const FIRST_TIME_PANEL: usize = 2;
 type BuildKey = (u64, u64, [bool; 6], bool);
 
 pub struct PlaybackView {
-    pub cursor: TimeCursor,
+    /// The shared cursor's time when the view was last shown (what it exports).
+    time_s: f64,
     plot: PlotView,
     pub shown: [bool; 6],
     pub nondimensional: bool,
@@ -40,7 +41,7 @@ pub struct PlaybackView {
 impl Default for PlaybackView {
     fn default() -> Self {
         Self {
-            cursor: TimeCursor::default(),
+            time_s: 0.0,
             plot: PlotView::scrubbing(),
             shown: [true; 6],
             nondimensional: false,
@@ -57,16 +58,9 @@ impl PlaybackView {
         self.plot.to_screen(panel, data)
     }
 
-    /// The length of the edited run (0 before it has finished).
-    fn duration_s(session: &Session) -> f64 {
-        session
-            .run(RunIdentity::Edited)
-            .map_or(0.0, |run| run.history.duration_s())
-    }
-
     fn options(&self) -> PlaybackOptions {
         PlaybackOptions {
-            time_s: self.cursor.time_s,
+            time_s: self.time_s,
             shown: Mechanism::ALL
                 .into_iter()
                 .filter(|m| self.shown[m.index()])
@@ -75,62 +69,8 @@ impl PlaybackView {
         }
     }
 
-    /// Space plays or pauses, left and right step (unless a text field has the keys).
-    fn keys(&mut self, ui: &egui::Ui, duration_s: f64) {
-        if ui.memory(|m| m.focused().is_some()) {
-            return;
-        }
-        let (space, left, right) = ui.input(|i| {
-            (
-                i.key_pressed(egui::Key::Space),
-                i.key_pressed(egui::Key::ArrowLeft),
-                i.key_pressed(egui::Key::ArrowRight),
-            )
-        });
-        if space {
-            self.cursor.toggle(duration_s);
-        }
-        if left {
-            self.cursor.step(-1.0, duration_s);
-        }
-        if right {
-            self.cursor.step(1.0, duration_s);
-        }
-    }
-
-    fn controls(&mut self, ui: &mut egui::Ui, duration_s: f64) {
-        ui.horizontal(|ui| {
-            let play = if self.cursor.playing { "Pause" } else { "Play" };
-            if ui.button(play).on_hover_text("space").clicked() {
-                self.cursor.toggle(duration_s);
-            }
-            if ui
-                .button("<")
-                .on_hover_text("step back (left arrow)")
-                .clicked()
-            {
-                self.cursor.step(-1.0, duration_s);
-            }
-            if ui
-                .button(">")
-                .on_hover_text("step on (right arrow)")
-                .clicked()
-            {
-                self.cursor.step(1.0, duration_s);
-            }
-            egui::ComboBox::new("playback speed", "speed")
-                .selected_text(format!("x{}", self.cursor.speed))
-                .show_ui(ui, |ui| {
-                    for speed in SPEEDS {
-                        ui.selectable_value(&mut self.cursor.speed, speed, format!("x{speed}"));
-                    }
-                });
-            ui.add(
-                egui::Slider::new(&mut self.cursor.time_s, 0.0..=duration_s.max(0.0))
-                    .text("t (s)")
-                    .fixed_decimals(1),
-            );
-        });
+    /// Which mechanisms are drawn, and in which units.
+    fn switches(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             for mechanism in Mechanism::ALL {
                 ui.checkbox(&mut self.shown[mechanism.index()], mechanism.title());
@@ -147,30 +87,28 @@ impl AppView for PlaybackView {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
-        let duration_s = Self::duration_s(ctx.session);
-        self.keys(ui, duration_s);
-        self.controls(ui, duration_s);
-        if self.cursor.playing {
-            let dt = f64::from(ui.input(|i| i.stable_dt));
-            self.cursor.advance(dt, duration_s);
-            ui.ctx().request_repaint();
-        }
-        self.cursor.clamp(duration_s);
+        let duration_s = run_duration_s(ctx.session);
+        keys(ui, ctx.cursor, duration_s);
+        transport(ui, ctx.cursor, duration_s);
+        self.switches(ui);
+        tick(ui, ctx.cursor, duration_s);
+        self.time_s = ctx.cursor.time_s;
         let shown = self.figures(ctx.session);
+        self.plot.moving = ctx.cursor.playing;
         if let Some((panel, [time_s, _])) =
             self.plot
                 .show_indexed(ui, ctx.render_state, &shown, self.builds)
             && panel >= FIRST_TIME_PANEL
         {
-            self.cursor.time_s = time_s;
-            self.cursor.clamp(duration_s);
+            ctx.cursor.time_s = time_s;
+            ctx.cursor.clamp(duration_s);
         }
     }
 
     fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
         let key = (
             session.revision,
-            self.cursor.time_s.to_bits(),
+            self.time_s.to_bits(),
             self.shown,
             self.nondimensional,
         );

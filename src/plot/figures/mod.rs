@@ -4,6 +4,7 @@
 //! tornado chart of a coefficient sensitivity sweep; the force breakdown over time.
 
 pub mod cross_flow;
+pub mod cursor;
 pub mod extent;
 pub mod force_history;
 pub mod heat_map;

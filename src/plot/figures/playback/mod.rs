@@ -13,7 +13,8 @@ pub mod ship;
 
 use crate::model::ship::Ship;
 use crate::playback::{Instant, Mechanism, Readout, force_arrows, instant_at};
-use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Series, Shape};
+use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Series};
+use crate::plot::figures::cursor::cursor_marker;
 use crate::plot::figures::{HullOutline, LabelledRun, force_history, style};
 use crate::simulation::history::History;
 
@@ -163,23 +164,8 @@ fn overview_panel(run: &LabelledRun, instant: &Instant) -> Panel {
         points: track_until(history, instant),
         style: run.style.line(0),
     });
-    let (lo, hi) = history.samples.iter().fold(
-        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-        |(lo, hi), s| {
-            let p = [s.state.y0_m, s.state.x0_m];
-            (
-                [lo[0].min(p[0]), lo[1].min(p[1])],
-                [hi[0].max(p[0]), hi[1].max(p[1])],
-            )
-        },
-    );
-    let size = 0.03 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0);
-    let [y, x] = [instant.state.y0_m, instant.state.x0_m];
-    panel.shapes.push(Shape {
-        points: vec![[y + size, x], [y, x + size], [y - size, x], [y, x - size]],
-        fill: style::CURSOR,
-        outline: None,
-    });
+    let marker = cursor_marker(&panel, [instant.state.y0_m, instant.state.x0_m]);
+    panel.shapes.push(marker);
     panel.notes = Readout::of(instant)
         .motion
         .into_iter()
