@@ -132,6 +132,9 @@ pub enum LegendPosition {
     TopRight,
     BottomLeft,
     BottomRight,
+    /// Under the panel, beneath its x axis, so that nothing covers the plot (the
+    /// playback's ship and its arrows).
+    Below,
 }
 
 #[derive(Debug, Clone, PartialEq)]

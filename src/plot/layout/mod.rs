@@ -4,13 +4,13 @@
 
 use super::clip::{Rect, clip_polyline};
 use super::color::Color;
-use super::figure::{Dash, Figure, LineStyle, Panel};
+use super::figure::{Dash, Figure, LegendPosition, LineStyle, Panel};
 use super::font::font;
 use super::scene::{Anchor, Item, Scene};
 use super::ticks::fit_range;
 
 mod panel;
-use panel::draw_panel;
+use panel::{draw_legend, draw_panel, legend_size};
 
 /// The size at which text and line sizes are as specified.
 pub const REFERENCE_SIZE_PX: [f64; 2] = [1200.0, 800.0];
@@ -224,6 +224,16 @@ fn equalize(x: &mut [f64; 2], y: &mut [f64; 2], rect: &Rect) {
 }
 
 /// Lays out `figure` on a `width_px` x `height_px` canvas, text and lines scaled with it.
+/// The height under a panel's frame that its x tick labels and axis label take
+/// (slanted category names included), or a small gap where they are not shown.
+fn x_labels_height(m: &Metrics, shown: bool, slanted_px: f64) -> f64 {
+    if shown {
+        2.0 * m.tick_px + 2.2 * m.label_px + slanted_px
+    } else {
+        8.0 * m.scale
+    }
+}
+
 pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
     layout_scaled(figure, width_px, height_px, None)
 }
@@ -303,11 +313,11 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
             .iter()
             .map(|(_, name)| text_width(name, m.tick_px) * X_CATEGORY_SLANT_DEG.to_radians().sin())
             .fold(0.0, f64::max);
-        let bottom_margin = if show_x_labels {
-            2.0 * m.tick_px + 2.2 * m.label_px + slanted_height
-        } else {
-            8.0 * s
+        let legend_below = match legend_size(panel, &m) {
+            Some((_, height)) if panel.legend == LegendPosition::Below => height + 6.0 * s,
+            _ => 0.0,
         };
+        let bottom_margin = x_labels_height(&m, show_x_labels, slanted_height) + legend_below;
         let cell_left = column as f64 * cell_width;
         let cell_top = title_height + row as f64 * cell_height;
         // Room for the y tick labels: numbers, or the widest category name.
@@ -348,6 +358,8 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
             show_x_labels,
             (x_target, y_target),
         );
+        let legend_top = rect.bottom + x_labels_height(&m, show_x_labels, slanted_height);
+        draw_legend(&mut items, panel, &rect, &m, legend_top);
         panels.push(placed);
     }
     Layout::on_white(width_px, height_px, items, panels)

@@ -7,7 +7,7 @@ use super::{
 };
 use crate::plot::clip::{Rect, clip_polygon};
 use crate::plot::color::Color;
-use crate::plot::figure::{Axis, Dash, LegendPosition, LineStyle, Panel};
+use crate::plot::figure::{Axis, Dash, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::scene::{Anchor, Item};
 use crate::plot::simplify::{TOLERANCE_PX as SIMPLIFY_TOLERANCE_PX, simplify_runs};
 use crate::plot::ticks::{Ticks, format_tick, ticks, ticks_every};
@@ -168,7 +168,6 @@ pub(super) fn draw_panel(
         Anchor::Middle,
         0.0,
     );
-    draw_legend(items, panel, &r, m);
 }
 
 /// The x axis's tick marks, and its numbers or its slanted category names.
@@ -253,13 +252,47 @@ fn draw_arrow(
 }
 
 /// The panel's texts at data points, those inside the frame.
+/// Texts at data points inside the panel, each kept within its right edge and moved
+/// down a line at a time (a few at most) while it would cover an earlier one.
 fn draw_labels(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
+    const MAX_NUDGES: usize = 4;
     let r = placed.rect;
+    let line = 1.35 * m.tick_px;
+    let mut taken: Vec<Rect> = Vec::new();
     for label in &panel.labels {
         let at = placed.to_px(label.at);
-        if at[0] >= r.left && at[0] <= r.right && at[1] >= r.top && at[1] <= r.bottom {
-            text(items, &label.text, at, m.tick_px, Anchor::Start, 0.0);
+        if !(at[0] >= r.left && at[0] <= r.right && at[1] >= r.top && at[1] <= r.bottom) {
+            continue;
         }
+        let width = text_width(&label.text, m.tick_px);
+        let left = at[0].min(r.right - width - 4.0 * m.scale).max(r.left);
+        let box_at = |baseline: f64| Rect {
+            left,
+            top: baseline - m.tick_px,
+            right: left + width,
+            bottom: baseline + 0.3 * m.tick_px,
+        };
+        let overlaps = |b: &Rect| {
+            taken.iter().any(|t| {
+                b.left < t.right && t.left < b.right && b.top < t.bottom && t.top < b.bottom
+            })
+        };
+        let mut baseline = at[1];
+        for _ in 0..MAX_NUDGES {
+            if !overlaps(&box_at(baseline)) {
+                break;
+            }
+            baseline += line;
+        }
+        taken.push(box_at(baseline));
+        text(
+            items,
+            &label.text,
+            [left, baseline],
+            m.tick_px,
+            Anchor::Start,
+            0.0,
+        );
     }
 }
 
@@ -300,32 +333,60 @@ fn draw_notes(items: &mut Vec<Item>, notes: &[String], r: &Rect, m: &Metrics) {
     }
 }
 
-fn draw_legend(items: &mut Vec<Item>, panel: &Panel, r: &Rect, m: &Metrics) {
-    let entries: Vec<_> = panel
+/// The legend's entries: the series with a label.
+fn legend_entries(panel: &Panel) -> Vec<&Series> {
+    panel
         .series
         .iter()
         .filter(|s| !s.label.is_empty())
-        .collect();
+        .collect()
+}
+
+const LEGEND_SAMPLE_PT: f64 = 32.0;
+const LEGEND_PAD_PT: f64 = 8.0;
+
+/// The legend's box (width, height) in pixels; None where the panel shows none.
+pub(super) fn legend_size(panel: &Panel, m: &Metrics) -> Option<(f64, f64)> {
+    let entries = legend_entries(panel);
     if entries.is_empty() || panel.legend == LegendPosition::None {
-        return;
+        return None;
     }
-    let s = m.scale;
-    let row = 1.5 * m.tick_px;
-    let sample = 32.0 * s;
-    let pad = 8.0 * s;
+    let pad = LEGEND_PAD_PT * m.scale;
     let widest = entries
         .iter()
         .map(|e| text_width(&e.label, m.tick_px))
         .fold(0.0, f64::max);
-    let width = pad + sample + pad + widest + pad;
-    let height = pad + row * entries.len() as f64 + 0.3 * pad;
+    let width = pad + LEGEND_SAMPLE_PT * m.scale + pad + widest + pad;
+    let height = pad + 1.5 * m.tick_px * entries.len() as f64 + 0.3 * pad;
+    Some((width, height))
+}
+
+/// Draws the legend in the corner of `r` its position names, or from `below_top`
+/// down for [`LegendPosition::Below`].
+pub(super) fn draw_legend(
+    items: &mut Vec<Item>,
+    panel: &Panel,
+    r: &Rect,
+    m: &Metrics,
+    below_top: f64,
+) {
+    let Some((width, height)) = legend_size(panel, m) else {
+        return;
+    };
+    let entries = legend_entries(panel);
+    let s = m.scale;
+    let row = 1.5 * m.tick_px;
+    let sample = LEGEND_SAMPLE_PT * s;
+    let pad = LEGEND_PAD_PT * s;
     let inset = 10.0 * s;
     let left = match panel.legend {
         LegendPosition::TopLeft | LegendPosition::BottomLeft => r.left + inset,
+        LegendPosition::Below => r.left,
         _ => r.right - inset - width,
     };
     let top = match panel.legend {
         LegendPosition::BottomLeft | LegendPosition::BottomRight => r.bottom - inset - height,
+        LegendPosition::Below => below_top,
         _ => r.top + inset,
     };
     let frame = Rect {

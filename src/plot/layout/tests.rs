@@ -1,5 +1,5 @@
 use super::*;
-use crate::plot::figure::{Axis, Series};
+use crate::plot::figure::{Axis, Label, Series};
 
 fn sine_figure() -> Figure {
     let mut panel = Panel::new("sine", Axis::new("t (s)"), Axis::new("y (m)"));
@@ -56,4 +56,51 @@ fn sizes_scale_with_the_canvas() {
         size(&large).zip(size(&small)).map(|(a, b)| a / b),
         Some(2.5)
     );
+}
+
+/// Where the scene's text `wanted` was placed.
+fn text_position(layout: &Layout, wanted: &str) -> Option<[f64; 2]> {
+    layout.scene.items.iter().find_map(|i| match i {
+        Item::Text { text, position, .. } if text == wanted => Some(*position),
+        _ => None,
+    })
+}
+
+#[test]
+fn labels_stay_inside_the_panel_and_do_not_cover_each_other() {
+    let mut figure = sine_figure();
+    let panel = &mut figure.panels[0];
+    // Two long labels at the same point near the right edge.
+    for text in ["first label at the edge", "second label at the edge"] {
+        panel.labels.push(Label {
+            at: [99.0, 0.0],
+            text: text.into(),
+        });
+    }
+    let placed = layout(&figure, 1200, 800);
+    let p = placed.panels[0];
+    let first = text_position(&placed, "first label at the edge").unwrap();
+    let second = text_position(&placed, "second label at the edge").unwrap();
+    let m = Metrics::new(1200.0, 800.0, None);
+    let width = text_width("second label at the edge", m.tick_px);
+    // Moved left so as to end inside the frame, and the second a line lower.
+    assert!(first[0] + text_width("first label at the edge", m.tick_px) <= p.rect.right);
+    assert!(second[0] + width <= p.rect.right);
+    assert!(first[0] < p.to_px([99.0, 0.0])[0]);
+    assert!((second[1] - first[1] - 1.35 * m.tick_px).abs() < 1e-9);
+}
+
+#[test]
+fn a_legend_below_takes_room_under_the_panel_instead_of_covering_it() {
+    let mut figure = sine_figure();
+    let inside = layout(&figure, 1200, 800);
+    figure.panels[0].legend = LegendPosition::Below;
+    let below = layout(&figure, 1200, 800);
+    let (r_inside, r_below) = (inside.panels[0].rect, below.panels[0].rect);
+    let legend = text_position(&below, "sin").unwrap();
+    assert!(r_below.bottom < r_inside.bottom);
+    // Under the frame and the x axis's label, at the frame's left.
+    let axis_label = text_position(&below, "t (s)").unwrap();
+    assert!(legend[1] > axis_label[1]);
+    assert!(legend[0] > r_below.left && legend[0] < r_below.left + 100.0);
 }

@@ -79,7 +79,8 @@ fn ship_panel(
         Axis::with_range("x0 (m)", centre[1] - half, centre[1] + half),
     );
     panel.equal_scale = true;
-    panel.legend = LegendPosition::TopRight;
+    // Under the panel: the arrows and their labels reach any corner of it.
+    panel.legend = LegendPosition::Below;
     if let Some(ghost) = ghost
         && let Some(at) = instant_at(&ghost.run.history, instant.time_s)
     {
