@@ -51,7 +51,7 @@ pub struct GuiOptions {
     pub ship: Option<PathBuf>,
     pub maneuver: Option<Maneuver>,
     pub view: Option<View>,
-    /// Where the playback's time cursor starts, in seconds.
+    /// Where the time cursor starts, in seconds.
     pub time_s: Option<f64>,
     /// Render the first frames, save the window to this PNG and exit.
     pub screenshot: Option<PathBuf>,
