@@ -6,37 +6,10 @@
     reason = "test code: a panic is the test failing"
 )]
 
-use assert_cmd::Command;
+mod cli_support;
+
+use cli_support::{assert_one_line_error, output, quadrant};
 use predicates::prelude::*;
-
-fn quadrant() -> Command {
-    let mut command = match Command::cargo_bin("quadrant") {
-        Ok(c) => c,
-        Err(e) => panic!("{e}"),
-    };
-    command.current_dir(env!("CARGO_MANIFEST_DIR"));
-    command
-}
-
-/// Runs and returns (status code, stdout, stderr).
-fn output(args: &[&str]) -> (i32, String, String) {
-    let out = quadrant().args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn assert_one_line_error(args: &[&str], needle: &str) {
-    let (code, stdout, stderr) = output(args);
-    assert_ne!(code, 0, "{args:?} succeeded");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(stderr.starts_with("error: "), "{stderr}");
-    assert!(stderr.contains(needle), "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    assert!(stdout.is_empty(), "{stdout}");
-}
 
 #[test]
 fn spp_json_gives_the_ship_point() {

@@ -6,28 +6,9 @@
     reason = "test code: a panic is the test failing"
 )]
 
-use assert_cmd::Command;
+mod cli_support;
 
-/// Runs and returns (status code, stdout, stderr).
-fn output(args: &[&str]) -> (i32, String, String) {
-    let mut command = Command::cargo_bin("quadrant").unwrap();
-    command.current_dir(env!("CARGO_MANIFEST_DIR"));
-    let out = command.args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn assert_one_line_error(args: &[&str], needle: &str) {
-    let (code, stdout, stderr) = output(args);
-    assert_ne!(code, 0, "{args:?} succeeded");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(stderr.starts_with("error: "), "{stderr}");
-    assert!(stderr.contains(needle), "{args:?}: {stderr}");
-    assert!(stdout.is_empty(), "{stdout}");
-}
+use cli_support::{assert_one_line_error, output};
 
 fn png_size(path: &std::path::Path) -> (u32, u32) {
     let bytes = std::fs::read(path).unwrap();

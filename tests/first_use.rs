@@ -9,49 +9,15 @@
 
 use std::path::Path;
 
-use assert_cmd::Command;
+mod cli_support;
 
-fn quadrant_in(dir: &Path) -> Command {
-    let mut command = Command::cargo_bin("quadrant").unwrap();
-    command.current_dir(dir);
-    command
-}
-
-/// Runs in `dir` and returns (status code, stdout, stderr).
-fn output_in(dir: &Path, args: &[&str]) -> (i32, String, String) {
-    let out = quadrant_in(dir).args(args).output().unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn output(args: &[&str]) -> (i32, String, String) {
-    output_in(Path::new(env!("CARGO_MANIFEST_DIR")), args)
-}
-
-/// Fails unless the command failed with exactly one line on stderr containing `needle`.
-fn one_line_error(args: &[&str], dir: Option<&Path>, needle: &str) -> String {
-    let (code, stdout, stderr) = match dir {
-        Some(dir) => output_in(dir, args),
-        None => output(args),
-    };
-    assert_ne!(code, 0, "{args:?} succeeded: {stdout}");
-    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
-    assert!(stderr.starts_with("error: "), "{stderr}");
-    assert!(stderr.contains(needle), "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    stderr
-}
+use cli_support::{one_line_error, output};
 
 #[cfg(feature = "app")]
 #[test]
 fn without_a_display_the_app_says_so_in_one_line() {
     for args in [&["gui"][..], &[][..]] {
-        let out = Command::cargo_bin("quadrant")
-            .unwrap()
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
+        let out = cli_support::quadrant()
             .args(args)
             .env_remove("DISPLAY")
             .env_remove("WAYLAND_DISPLAY")
