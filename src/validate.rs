@@ -1,6 +1,8 @@
 //! Reproduction of the paper's Table 4 (zigzags) and Table 5 (turning circles): every
 //! row is simulated and compared with the printed values, cell by cell.
 
+use std::sync::OnceLock;
+
 use rayon::prelude::*;
 use serde::Serialize;
 use thiserror::Error;
@@ -137,6 +139,26 @@ fn read_reference(
     Ok(rows)
 }
 
+/// Table 4's rows: zigzags keyed by delta_m and psi_s (deg), starboard first.
+fn read_table4(csv_text: &str, origin: &str) -> Result<Vec<ReferenceRow>, ValidateError> {
+    read_reference(csv_text, origin, 3, |k| {
+        Maneuver::Zigzag(Zigzag {
+            rudder_angle_rad: k[0].to_radians(),
+            heading_switch_rad: k[1].to_radians(),
+            port_first: false,
+        })
+    })
+}
+
+/// Table 5's rows: turning circles keyed by the rudder angle (deg).
+fn read_table5(csv_text: &str, origin: &str) -> Result<Vec<ReferenceRow>, ValidateError> {
+    read_reference(csv_text, origin, 2, |k| {
+        Maneuver::Turning(Turning {
+            rudder_angle_rad: k[0].to_radians(),
+        })
+    })
+}
+
 fn compare(
     ship: &Ship,
     rows: Vec<ReferenceRow>,
@@ -228,18 +250,8 @@ pub fn validate_with(
     tables: &ReferenceTables<'_>,
     integrator: Integrator,
 ) -> Result<ValidationReport, ValidateError> {
-    let zigzags = read_reference(tables.table4.0, tables.table4.1, 3, |k| {
-        Maneuver::Zigzag(Zigzag {
-            rudder_angle_rad: k[0].to_radians(),
-            heading_switch_rad: k[1].to_radians(),
-            port_first: false,
-        })
-    })?;
-    let turns = read_reference(tables.table5.0, tables.table5.1, 2, |k| {
-        Maneuver::Turning(Turning {
-            rudder_angle_rad: k[0].to_radians(),
-        })
-    })?;
+    let zigzags = read_table4(tables.table4.0, tables.table4.1)?;
+    let turns = read_table5(tables.table5.0, tables.table5.1)?;
     let (table4, table5) = rayon::join(
         || compare(ship, zigzags, integrator),
         || compare(ship, turns, integrator),
@@ -274,24 +286,21 @@ pub fn paper_reference(
 /// The paper's printed characteristics for a maneuver of the tanker at 15 kn, where
 /// Table 4 or Table 5 has that row.
 pub fn paper_values(condition: Condition, maneuver: &Maneuver) -> Option<Vec<(String, f64)>> {
+    // Parsed once: the app's characteristics view asks at every frame.
+    static TABLE4: OnceLock<Vec<ReferenceRow>> = OnceLock::new();
+    static TABLE5: OnceLock<Vec<ReferenceRow>> = OnceLock::new();
+    // The bundled tables are tested to parse; were one not to, it would have no rows.
     let rows = match maneuver {
-        Maneuver::Zigzag(_) => read_reference(TABLE4_CSV, "table 4", 3, |k| {
-            Maneuver::Zigzag(Zigzag {
-                rudder_angle_rad: k[0].to_radians(),
-                heading_switch_rad: k[1].to_radians(),
-                port_first: false,
-            })
-        }),
-        Maneuver::Turning(_) => read_reference(TABLE5_CSV, "table 5", 2, |k| {
-            Maneuver::Turning(Turning {
-                rudder_angle_rad: k[0].to_radians(),
-            })
-        }),
+        Maneuver::Zigzag(_) => {
+            TABLE4.get_or_init(|| read_table4(TABLE4_CSV, "table 4").unwrap_or_default())
+        }
+        Maneuver::Turning(_) => {
+            TABLE5.get_or_init(|| read_table5(TABLE5_CSV, "table 5").unwrap_or_default())
+        }
         _ => return None,
-    }
-    .ok()?;
+    };
     let same = |a: f64, b: f64| (a - b).abs() < 1e-9;
-    rows.into_iter()
+    rows.iter()
         .find(|row| {
             row.condition == condition
                 && match (&row.maneuver, maneuver) {
@@ -305,7 +314,7 @@ pub fn paper_values(condition: Condition, maneuver: &Maneuver) -> Option<Vec<(St
                     _ => false,
                 }
         })
-        .map(|row| row.values)
+        .map(|row| row.values.clone())
 }
 
 #[cfg(test)]
