@@ -9,15 +9,11 @@ use quadrant::maneuver::{Maneuver, RunSetup, simulate};
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceInputs, evaluate};
 use quadrant::model::ship::{Scale, Ship};
-use quadrant::ship::io::parse_ship_file;
+use quadrant::ship::io::bundled_tanker;
 use quadrant::validate::{ReferenceTables, validate};
 
 fn tanker() -> Ship {
-    let text = include_str!("../ships/tanker.toml");
-    match parse_ship_file(text, "ships/tanker.toml") {
-        Ok(file) => Ship::from_file(&file),
-        Err(e) => panic!("{e}"),
-    }
+    Ship::from_file(&bundled_tanker().unwrap_or_else(|e| panic!("{e}")))
 }
 
 fn benches(c: &mut Criterion) {

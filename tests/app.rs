@@ -519,17 +519,8 @@ fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs
     assert_ne!(by_diameter.base, by_advance.base);
 }
 
-#[test]
-fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
-    let mut harness = harness("zigzag:20/20", View::Playback);
-    harness.run_steps(2);
-    assert_eq!(harness.state().cursor().time_s, 0.0);
-    // Panel 2 is the side force against time: click at t = 200 s on its zero line.
-    let at = harness
-        .state()
-        .playback()
-        .to_screen(2, [200.0, 0.0])
-        .unwrap();
+/// Presses and releases the primary button at `at` on a plot, a frame apart.
+fn click_plot_at(harness: &mut Harness<'static, QuadrantApp>, at: eframe::egui::Pos2) {
     harness.hover_at(at);
     harness.run_steps(1);
     harness.drag_at(at);
@@ -541,6 +532,20 @@ fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
         modifiers: eframe::egui::Modifiers::NONE,
     });
     harness.run_steps(2);
+}
+
+#[test]
+fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
+    let mut harness = harness("zigzag:20/20", View::Playback);
+    harness.run_steps(2);
+    assert_eq!(harness.state().cursor().time_s, 0.0);
+    // Panel 2 is the side force against time: click at t = 200 s on its zero line.
+    let at = harness
+        .state()
+        .playback()
+        .to_screen(2, [200.0, 0.0])
+        .unwrap();
+    click_plot_at(&mut harness, at);
     let t = harness.state().cursor().time_s;
     // One point of the pointer is well under a second at this plot's scale.
     assert!((t - 200.0).abs() < 2.0, "cursor at {t} s");
@@ -574,17 +579,7 @@ fn the_time_histories_and_trajectory_share_the_playback_cursor() {
     harness.run_steps(2);
     // Panel 0 is the rudder angle against time: click at t = 150 s on its zero line.
     let at = harness.state().plot_position(0, [150.0, 0.0]).unwrap();
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.event(eframe::egui::Event::PointerButton {
-        pos: at,
-        button: eframe::egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: eframe::egui::Modifiers::NONE,
-    });
-    harness.run_steps(2);
+    click_plot_at(&mut harness, at);
     let t = harness.state().cursor().time_s;
     assert!((t - 150.0).abs() < 2.0, "cursor at {t} s");
     // Every time plot has the cursor's line at t, the last series of each panel.
