@@ -9,32 +9,14 @@
 )]
 
 use eframe::egui::accesskit::Role;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
-use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
+use quadrant::app::{ExportFormat, QuadrantApp};
 use quadrant::characteristics::{Characteristic, Characteristics};
-use quadrant::maneuver::Maneuver;
 
-fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
-    let options = GuiOptions {
-        maneuver: Some(Maneuver::parse(maneuver).unwrap()),
-        view: Some(view),
-        ..GuiOptions::default()
-    };
-    let app = QuadrantApp::from_options(&options).unwrap();
-    let mut harness = Harness::builder()
-        .with_size(eframe::egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(move |cc| {
-            app.with_window_samples(1)
-                .with_painted_backdrop()
-                .attach(cc)
-        });
-    harness.state_mut().session.wait();
-    harness.run();
-    harness
-}
+#[path = "common/app_harness.rs"]
+mod app_harness;
+use app_harness::{click_at, harness};
 
 fn tactical_diameter(run: Option<&quadrant::maneuver::ManeuverRun>) -> f64 {
     let run = run.unwrap();
@@ -142,20 +124,12 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
         rank("ideal_fluid.X_vv_bis")
     );
     assert_eq!(harness.state_mut().current_figures().len(), 1);
-    // A click on the top bar selects its coefficient in the panel.
+    // A click on the top bar of the tornado selects its coefficient in the panel.
+    harness.get_by_label("Tornado").click();
+    harness.run_steps(3);
     let top = sweep.rows[0].key.clone();
     let at = harness.state().sensitivity().bar_position(0).unwrap();
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.event(eframe::egui::Event::PointerButton {
-        pos: at,
-        button: eframe::egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: eframe::egui::Modifiers::NONE,
-    });
-    harness.run_steps(3);
+    click_at(&mut harness, at);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }
 

@@ -14,7 +14,9 @@ use std::sync::atomic::AtomicBool;
 use quadrant::characteristics::Characteristic;
 use quadrant::condition::Condition;
 use quadrant::maneuver::Maneuver;
-use quadrant::monte_carlo::{Distribution, MonteCarlo, MonteCarloSetup, monte_carlo};
+use quadrant::monte_carlo::{
+    Distribution, MonteCarlo, MonteCarloError, MonteCarloSetup, monte_carlo,
+};
 
 fn study(maneuver: &str, samples: usize, spread_percent: f64, seed: u64) -> MonteCarlo {
     let setup = MonteCarloSetup {
@@ -227,4 +229,37 @@ fn bad_arguments_are_one_line() {
         assert_eq!(stderr.trim_end().lines().count(), 1, "{stderr}");
         assert!(stderr.contains(needle), "{stderr}");
     }
+}
+
+#[test]
+fn cancel_stops_a_study_between_samples() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let setup = MonteCarloSetup {
+        condition: Condition::Csrs,
+        maneuver: Maneuver::parse("turning:-35").unwrap(),
+        samples: 2000,
+        spread_percent: 5.0,
+        distribution: Distribution::Normal,
+        groups: MonteCarloSetup::default_groups(),
+        seed: 1,
+    };
+    let cancel = AtomicBool::new(false);
+    let most = AtomicUsize::new(0);
+    // Cancel once 10 runs are done, as the app's Cancel button would mid-study.
+    let progress = |done: usize, _total: usize| {
+        most.fetch_max(done, Ordering::Relaxed);
+        if done >= 10 {
+            cancel.store(true, Ordering::Relaxed);
+        }
+    };
+    let outcome = monte_carlo(&common::tanker_file(), &setup, &progress, &cancel);
+    assert_eq!(outcome.unwrap_err(), MonteCarloError::Cancelled);
+    // Only the samples already started when the flag was set still finish: a few per
+    // worker thread, not the 2001 runs of the whole study.
+    let done = most.load(Ordering::Relaxed);
+    let threads = rayon::current_num_threads();
+    assert!(
+        (10..=10 + 2 * threads).contains(&done),
+        "{done} runs with {threads} threads"
+    );
 }

@@ -1,6 +1,7 @@
 //! The desktop app: egui around the simulation core, a slider for every coefficient,
 //! live re-simulation against a ghost of the file's values, and exports through rfd.
 
+mod background;
 mod export;
 mod export_menu;
 mod paint_callbacks;
@@ -12,10 +13,8 @@ mod screenshot;
 pub mod session;
 mod status_bar;
 pub mod time_cursor;
-mod trials_worker;
 mod ui;
 pub mod views;
-mod worker;
 
 use std::path::PathBuf;
 

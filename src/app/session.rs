@@ -20,8 +20,11 @@ use crate::ship::io::{ShipFileError, load_ship_file};
 use crate::ship::validate::validate;
 use crate::units::knots_to_m_s;
 
+use super::background::{Background, Wake, WorkerFailed};
 use super::run_identity::RunIdentity;
-use super::worker::{RunResult, Worker};
+use crate::maneuver::{ManeuverError, simulate};
+
+pub type RunResult = Result<Arc<ManeuverRun>, ManeuverError>;
 
 /// Why a ship could not be loaded.
 #[derive(Debug, Error)]
@@ -204,7 +207,7 @@ pub struct Session {
     pub problem: Option<String>,
     /// Bumped whenever a run or the edited ship changes, so views know to redraw.
     pub revision: u64,
-    worker: Worker,
+    worker: Background<RunIdentity, RunResult>,
 }
 
 impl Session {
@@ -212,7 +215,7 @@ impl Session {
         file: ShipFile,
         ship_origin: String,
         maneuver: Option<&Maneuver>,
-        wake: Arc<dyn Fn() + Send + Sync>,
+        wake: Wake,
     ) -> Self {
         let speed_kn = file.approach_speed_kn;
         let mut session = Self {
@@ -230,7 +233,7 @@ impl Session {
             ghost: None,
             problem: None,
             revision: 0,
-            worker: Worker::new(wake),
+            worker: Background::new(wake),
         };
         session.resimulate_all();
         session
@@ -277,9 +280,7 @@ impl Session {
     pub fn resimulate_all(&mut self) {
         let ghost_ship = Ship::from_file(&self.file);
         match self.setup(&ghost_ship) {
-            Ok(setup) => self
-                .worker
-                .request(RunIdentity::FileValues, ghost_ship, setup),
+            Ok(setup) => self.request(RunIdentity::FileValues, ghost_ship, setup),
             Err(e) => self.problem = Some(e.to_string()),
         }
         self.resimulate_edited();
@@ -296,10 +297,16 @@ impl Session {
         match self.setup(&ship) {
             Ok(setup) => {
                 self.problem = None;
-                self.worker.request(RunIdentity::Edited, ship, setup);
+                self.request(RunIdentity::Edited, ship, setup);
             }
             Err(e) => self.problem = Some(e.to_string()),
         }
+    }
+
+    /// Runs `ship` on the worker as `identity`; an older run of it becomes stale.
+    fn request(&mut self, identity: RunIdentity, ship: Ship, setup: RunSetup) {
+        self.worker
+            .request(identity, move |_| simulate(&ship, &setup).map(Arc::new));
     }
 
     /// Sets one coefficient and re-simulates.
@@ -358,7 +365,7 @@ impl Session {
             .filter_map(|identity| self.run(identity).map(|run| (identity, run.as_ref())))
     }
 
-    fn absorb(&mut self, results: Vec<(RunIdentity, RunResult)>) -> bool {
+    fn absorb(&mut self, results: Vec<(RunIdentity, Result<RunResult, WorkerFailed>)>) -> bool {
         let changed = !results.is_empty();
         for (identity, result) in results {
             let slot = match identity {
@@ -366,7 +373,11 @@ impl Session {
                 RunIdentity::FileValues => &mut self.ghost,
             };
             match result {
-                Ok(run) => *slot = Some(run),
+                Ok(Ok(run)) => *slot = Some(run),
+                Ok(Err(e)) => {
+                    *slot = None;
+                    self.problem = Some(e.to_string());
+                }
                 Err(e) => {
                     *slot = None;
                     self.problem = Some(e.to_string());

@@ -16,7 +16,9 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views};
+use super::views::{
+    MonteCarloView, PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views,
+};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -185,6 +187,20 @@ impl QuadrantApp {
         &self.views.sensitivity
     }
 
+    /// The Monte Carlo view (its controls and study).
+    pub fn monte_carlo(&self) -> &MonteCarloView {
+        &self.views.monte_carlo
+    }
+
+    pub fn monte_carlo_mut(&mut self) -> &mut MonteCarloView {
+        &mut self.views.monte_carlo
+    }
+
+    /// Blocks until a running Monte Carlo study has finished (tests and screenshots).
+    pub fn wait_for_study(&mut self) {
+        self.views.monte_carlo.wait();
+    }
+
     /// The trials view (its verdicts, edited and file values).
     pub fn trials(&self) -> &TrialsView {
         &self.views.trials
@@ -236,6 +252,8 @@ impl QuadrantApp {
     /// 1280 px window.
     fn tabs(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
+            // Tight enough for every tab on one row of a 1280 px window.
+            ui.spacing_mut().item_spacing.x = 3.0;
             for view in View::ALL {
                 let title = self.views.get(view).title();
                 ui.selectable_value(&mut self.view, view, title);
@@ -278,16 +296,13 @@ impl QuadrantApp {
         }
     }
 
-    /// A screenshot of the sensitivity view shows a sweep of the starting maneuver.
-    fn start_screenshot_sweep(&mut self, ctx: &egui::Context) {
-        let sensitivity = &mut self.views.sensitivity;
-        if self.screenshot.is_some()
-            && self.view == View::Sensitivity
-            && sensitivity.sweep.is_none()
-            && !sensitivity.is_running()
-            && sensitivity.problem.is_none()
-        {
-            sensitivity.start(&self.session, Some(ctx));
+    /// A screenshot of a study's view (sensitivity, Monte Carlo) shows its study of
+    /// the starting maneuver.
+    fn start_screenshot_study(&mut self, ctx: &egui::Context) {
+        if self.screenshot.is_some() {
+            self.views
+                .get_mut(self.view)
+                .start_for_screenshot(&self.session, ctx);
         }
     }
 }
@@ -303,11 +318,12 @@ impl eframe::App for QuadrantApp {
         self.status_bar.frame_started(started);
         self.session.poll();
         self.views.sensitivity.poll(&self.session);
+        self.views.monte_carlo.poll();
         if let Some(message) = self.export_menu.poll() {
             self.message = Some(message);
         }
         let ctx = ui.ctx().clone();
-        self.start_screenshot_sweep(&ctx);
+        self.start_screenshot_study(&ctx);
         // The panels get no fill of their own: the window is cleared to their colour
         // (`clear_color`), which costs a software rasterizer nothing, where egui's
         // shader filling the window costs it tens of milliseconds.
@@ -332,9 +348,7 @@ impl eframe::App for QuadrantApp {
             .frame(central)
             .show(ui, |ui| self.central_panel(ui));
         if let Some(shot) = &mut self.screenshot {
-            let busy = self.session.is_busy()
-                || self.views.sensitivity.is_running()
-                || self.views.trials.is_busy();
+            let busy = self.session.is_busy() || self.views.get(self.view).is_busy();
             shot.take_when_ready(&ctx, busy);
         }
         self.status_bar.ui_finished(started);

@@ -15,7 +15,7 @@ pub struct GuiArgs {
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Option<ManeuverArg>,
     /// The view to open: trajectory, time, playback, forces, crossflow, propulsion,
-    /// characteristics, sensitivity or trials.
+    /// characteristics, sensitivity, montecarlo or trials.
     #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
     view: Option<View>,
     /// Where the playback's time cursor starts, in seconds (clamped to the run).

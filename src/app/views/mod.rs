@@ -1,11 +1,12 @@
 //! The app's views, one struct and file each (as egui's demo app arranges its demos):
 //! the plots of runs and of the ship's forces, the characteristics table and the
-//! sensitivity explorer and the standard trials. Each implements [`AppView`]; [`Views`] holds one of each.
+//! sensitivity explorer, the Monte Carlo study and the standard trials. Each implements [`AppView`]; [`Views`] holds one of each.
 
 pub mod characteristics;
 mod curves_view;
 mod figures;
 mod forces;
+pub mod monte_carlo;
 pub mod playback;
 mod runs_view;
 pub mod sensitivity;
@@ -22,6 +23,7 @@ use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use curves_view::CurvesView;
 pub use forces::{ForcesView, HullFigure};
+pub use monte_carlo::MonteCarloView;
 pub use playback::PlaybackView;
 pub use runs_view::RunsView;
 pub use sensitivity::SensitivityView;
@@ -38,11 +40,12 @@ pub enum View {
     Propulsion,
     Characteristics,
     Sensitivity,
+    MonteCarlo,
     Trials,
 }
 
 impl View {
-    pub const ALL: [View; 9] = [
+    pub const ALL: [View; 10] = [
         View::Trajectory,
         View::Time,
         View::Playback,
@@ -51,6 +54,7 @@ impl View {
         View::Propulsion,
         View::Characteristics,
         View::Sensitivity,
+        View::MonteCarlo,
         View::Trials,
     ];
 
@@ -65,6 +69,7 @@ impl View {
             View::Propulsion => "propulsion",
             View::Characteristics => "characteristics",
             View::Sensitivity => "sensitivity",
+            View::MonteCarlo => "montecarlo",
             View::Trials => "trials",
         }
     }
@@ -73,7 +78,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity, trials"
+    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity, montecarlo, trials"
 )]
 pub struct UnknownView(pub String);
 
@@ -125,6 +130,15 @@ pub trait AppView {
     }
 
     fn fit(&mut self) {}
+
+    /// Whether the view's own work (a sweep, a study, the trials) is under way; a
+    /// screenshot waits for it.
+    fn is_busy(&self) -> bool {
+        false
+    }
+
+    /// For `--screenshot`: starts the view's study if it has one and shows nothing yet.
+    fn start_for_screenshot(&mut self, _session: &Session, _ctx: &egui::Context) {}
 }
 
 /// One of each view.
@@ -137,6 +151,7 @@ pub struct Views {
     pub propulsion: CurvesView,
     pub characteristics: CharacteristicsView,
     pub sensitivity: SensitivityView,
+    pub monte_carlo: MonteCarloView,
     pub trials: TrialsView,
 }
 
@@ -151,6 +166,7 @@ impl Default for Views {
             propulsion: CurvesView::propulsion(),
             characteristics: CharacteristicsView,
             sensitivity: SensitivityView::default(),
+            monte_carlo: MonteCarloView::default(),
             trials: TrialsView::default(),
         }
     }
@@ -167,6 +183,7 @@ impl Views {
             View::Propulsion => &self.propulsion,
             View::Characteristics => &self.characteristics,
             View::Sensitivity => &self.sensitivity,
+            View::MonteCarlo => &self.monte_carlo,
             View::Trials => &self.trials,
         }
     }
@@ -181,6 +198,7 @@ impl Views {
             View::Propulsion => &mut self.propulsion,
             View::Characteristics => &mut self.characteristics,
             View::Sensitivity => &mut self.sensitivity,
+            View::MonteCarlo => &mut self.monte_carlo,
             View::Trials => &mut self.trials,
         }
     }
@@ -216,6 +234,7 @@ mod tests {
                 "Propeller and rudder",
                 "Characteristics",
                 "Sensitivity",
+                "Monte Carlo",
                 "Trials"
             ]
         );

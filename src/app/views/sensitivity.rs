@@ -1,36 +1,45 @@
 //! The app's sensitivity explorer: a sweep of every coefficient at -p % and +p %
-//! ([`crate::sensitivity`]) for the current maneuver, run on a worker thread with a
-//! progress bar and a Cancel button. One sweep gives every characteristic: a tornado
-//! chart of the chosen one (its bars select their coefficient), re-ranked without new
-//! runs when another characteristic is chosen.
+//! ([`crate::sensitivity`]) for the current maneuver, run on the background worker
+//! with a progress bar and a Cancel button. One sweep gives every characteristic: the
+//! heat map shows the whole matrix of elasticities, and a click on a cell shows that
+//! characteristic's tornado chart and selects the coefficient's slider; the tornado's
+//! bars select theirs too.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
-use std::thread;
+use std::sync::Arc;
+use std::time::Duration;
 
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
 use super::{AppView, ViewContext};
+use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
 use crate::app::session::Session;
 use crate::characteristics::{Characteristic, characteristics_of};
 use crate::maneuver::Maneuver;
-use crate::plot::figure::Figure;
+use crate::plot::color::Color;
+use crate::plot::figure::{Figure, LineStyle};
+use crate::plot::figures::heat_map::{self, DEFAULT_ROWS};
 use crate::plot::figures::tornado::{self, DEFAULT_BARS};
+use crate::sensitivity::matrix::Matrix;
+use crate::sensitivity::runs::{LeftOut, LeftOutReason};
 use crate::sensitivity::{
     DEFAULT_PERCENT, SensitivityError, Sweep, SweepRuns, SweepSetup, run_sweep,
 };
 
-/// What a sweep reports while it runs, shared with its worker thread.
-#[derive(Default)]
-struct Progress {
-    done: AtomicUsize,
-    total: AtomicUsize,
-    /// Set by Cancel; the sweep starts no run after it.
-    cancel: AtomicBool,
-    outcome: Mutex<Option<Result<SweepRuns, SensitivityError>>>,
+/// The longest a test or screenshot waits for a sweep.
+const WAIT: Duration = Duration::from_secs(600);
+
+type SweepResult = Result<SweepRuns, SensitivityError>;
+
+/// Which chart the view shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Chart {
+    /// Every characteristic's elasticities at once.
+    HeatMap,
+    /// The chosen characteristic's ranking.
+    Tornado,
 }
 
 pub struct SensitivityView {
@@ -39,11 +48,15 @@ pub struct SensitivityView {
     /// Whether the main dimensions are swept too (off: they change the ship, not its
     /// hydrodynamics).
     pub include_dimensions: bool,
-    running: Option<Arc<Progress>>,
-    /// The runs of the last finished sweep, and its ranking of the chosen
-    /// characteristic.
+    pub chart: Chart,
+    worker: Background<(), SweepResult>,
+    /// The runs of the last finished sweep, their matrix, and their ranking of the
+    /// chosen characteristic.
     runs: Option<Arc<SweepRuns>>,
+    pub matrix: Option<Arc<Matrix>>,
     pub sweep: Option<Arc<Sweep>>,
+    /// The heat map's cell last clicked: (row of the matrix, column).
+    selected_cell: Option<(usize, usize)>,
     /// The ship, condition and maneuver the runs were made for, for titles, and the
     /// coefficients edited then, for the caption.
     context: String,
@@ -60,9 +73,12 @@ impl Default for SensitivityView {
             characteristic: None,
             percent: DEFAULT_PERCENT,
             include_dimensions: false,
-            running: None,
+            chart: Chart::HeatMap,
+            worker: Background::default(),
             runs: None,
+            matrix: None,
             sweep: None,
+            selected_cell: None,
             context: String::new(),
             caption: String::new(),
             figures: Arc::new(Vec::new()),
@@ -88,16 +104,58 @@ fn default_characteristic(maneuver: &Maneuver) -> Option<Characteristic> {
     }
 }
 
+/// Names what the sweep did not move, and why: "not swept: at 0, with no relative
+/// change: C_DR0(0°), ...; main dimensions (the switch sweeps them): L_pp, ...".
+pub fn left_out_line(left_out: &[LeftOut]) -> Option<String> {
+    let names = |reason: LeftOutReason| {
+        left_out
+            .iter()
+            .filter(|l| l.reason == reason)
+            .map(|l| l.symbol.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut parts = Vec::new();
+    for (reason, what) in [
+        (LeftOutReason::Zero, "at 0, with no relative change"),
+        (
+            LeftOutReason::Dimension,
+            "main dimensions (\"main dimensions\" sweeps them)",
+        ),
+    ] {
+        let names = names(reason);
+        if !names.is_empty() {
+            parts.push(format!("{what}: {names}"));
+        }
+    }
+    (!parts.is_empty()).then(|| format!("Not swept: {}.", parts.join("; ")))
+}
+
 impl SensitivityView {
-    /// Where on screen the bar of the row ranked `rank` (0 the largest effect) was
-    /// drawn: the middle of its -p % bar, or of its +p % bar where that one is missing.
+    /// Where on screen the tornado's bar of the row ranked `rank` (0 the largest
+    /// effect) was drawn: the middle of its -p % bar, or of its +p % bar where that one
+    /// is missing.
     pub fn bar_position(&self, rank: usize) -> Option<egui::Pos2> {
+        if self.chart != Chart::Tornado {
+            return None;
+        }
         let point = tornado::bar_point(self.sweep.as_ref()?, DEFAULT_BARS, rank)?;
         self.plot.to_screen(0, point)
     }
 
+    /// Where on screen the heat map's cell of matrix row `row` and column `column`
+    /// was drawn.
+    pub fn cell_position(&self, row: usize, column: usize) -> Option<egui::Pos2> {
+        if self.chart != Chart::HeatMap {
+            return None;
+        }
+        let matrix = self.matrix.as_ref()?;
+        let point = heat_map::cell_point(matrix, DEFAULT_ROWS, row, column);
+        self.plot.to_screen(0, point)
+    }
+
     pub fn is_running(&self) -> bool {
-        self.running.is_some()
+        self.worker.is_running(())
     }
 
     /// Starts a sweep of the session's edited ship, condition, approach speed and
@@ -126,74 +184,89 @@ impl SensitivityView {
             include_dimensions: self.include_dimensions,
             ..SweepSetup::new(session.condition, maneuver)
         };
-        let progress = Arc::new(Progress::default());
-        let shared = Arc::clone(&progress);
-        let wake = ctx.cloned();
-        thread::spawn(move || {
-            let report = |done: usize, total: usize| {
-                shared.total.store(total, Ordering::Relaxed);
-                shared.done.store(done, Ordering::Relaxed);
-                if let Some(ctx) = &wake {
-                    ctx.request_repaint();
-                }
-            };
-            let outcome = run_sweep(&file, &setup, &report, &shared.cancel);
-            if let Ok(mut slot) = shared.outcome.lock() {
-                *slot = Some(outcome);
-            }
-            if let Some(ctx) = &wake {
-                ctx.request_repaint();
-            }
+        if let Some(ctx) = ctx {
+            self.worker.set_wake(repaint(ctx));
+        }
+        self.worker.request((), move |job| {
+            let report = |done: usize, total: usize| job.report(done, total);
+            run_sweep(&file, &setup, &report, job.cancel_flag())
         });
         self.problem = None;
-        self.running = Some(progress);
     }
 
-    /// Takes a finished sweep's result; true when one arrived. The chart's title names
+    /// Takes a finished sweep's result; true when one arrived. The charts' titles name
     /// the session's ship, condition and maneuver.
     pub fn poll(&mut self, session: &Session) -> bool {
-        let Some(progress) = &self.running else {
+        let done = self.worker.poll();
+        self.accept(done, session)
+    }
+
+    fn accept(
+        &mut self,
+        done: Vec<((), Result<SweepResult, WorkerFailed>)>,
+        session: &Session,
+    ) -> bool {
+        let Some(((), outcome)) = done.into_iter().last() else {
             return false;
         };
-        // A poisoned slot means the sweep's thread panicked.
-        let outcome = match progress.outcome.lock().ok().map(|mut slot| slot.take()) {
-            Some(Some(outcome)) => Some(outcome),
-            Some(None) => return false,
-            None => None,
-        };
-        self.running = None;
         match outcome {
-            None => self.problem = Some("the sweep's worker failed".to_owned()),
-            Some(Err(e)) => self.problem = Some(e.to_string()),
-            Some(Ok(runs)) => {
+            Err(e) => self.problem = Some(e.to_string()),
+            Ok(Err(e)) => self.problem = Some(e.to_string()),
+            Ok(Ok(runs)) => {
                 self.context = sweep_context(session);
                 self.caption = edited_caption(session);
+                self.matrix = Some(Arc::new(runs.matrix()));
                 self.runs = Some(Arc::new(runs));
+                self.selected_cell = None;
                 self.rank();
             }
         }
         true
     }
 
-    /// Ranks the last sweep's runs by the chosen characteristic and redraws the chart.
+    /// Ranks the last sweep's runs by the chosen characteristic and redraws the charts.
     fn rank(&mut self) {
         let (Some(runs), Some(characteristic)) = (&self.runs, self.characteristic) else {
             return;
         };
         match runs.ranking(characteristic) {
             Ok(sweep) => {
-                let mut figure = tornado::figure(&sweep, &self.context, DEFAULT_BARS);
-                figure.caption = self.caption.clone();
-                self.figures = Arc::new(vec![figure]);
                 self.sweep = Some(Arc::new(sweep));
                 self.problem = None;
             }
             Err(e) => {
-                self.figures = Arc::new(Vec::new());
                 self.sweep = None;
                 self.problem = Some(e.to_string());
             }
         }
+        self.redraw();
+    }
+
+    /// Builds the chart shown: the heat map with the clicked cell outlined, or the
+    /// chosen characteristic's tornado.
+    fn redraw(&mut self) {
+        let figure = match self.chart {
+            Chart::HeatMap => self.matrix.as_ref().map(|matrix| {
+                let mut figure = heat_map::figure(matrix, &self.context, DEFAULT_ROWS);
+                if let Some((row, column)) = self.selected_cell {
+                    outline_cell(&mut figure, matrix, row, column);
+                }
+                figure
+            }),
+            Chart::Tornado => self
+                .sweep
+                .as_ref()
+                .map(|sweep| tornado::figure(sweep, &self.context, DEFAULT_BARS)),
+        };
+        self.figures = Arc::new(
+            figure
+                .map(|mut figure| {
+                    figure.caption = self.caption.clone();
+                    figure
+                })
+                .into_iter()
+                .collect(),
+        );
         self.revision += 1;
     }
 
@@ -204,23 +277,71 @@ impl SensitivityView {
         self.rank();
     }
 
+    /// Shows the heat map or the tornado.
+    pub fn show_chart(&mut self, chart: Chart) {
+        if self.chart != chart {
+            self.chart = chart;
+            self.redraw();
+        }
+    }
+
+    /// A click on the heat map's cell (row, column): that characteristic's tornado,
+    /// and the row's coefficient key, for the panel to select.
+    fn open_cell(&mut self, row: usize, column: usize) -> Option<String> {
+        let matrix = Arc::clone(self.matrix.as_ref()?);
+        let characteristic = *matrix.characteristics.get(column)?;
+        let key = matrix.rows.get(row)?.key.clone();
+        self.selected_cell = Some((row, column));
+        self.chart = Chart::Tornado;
+        self.choose(characteristic);
+        Some(key)
+    }
+
     /// Asks the running sweep to stop; it finishes the runs in flight and reports
     /// "cancelled".
     pub fn cancel(&self) {
-        if let Some(progress) = &self.running {
-            progress.cancel.store(true, Ordering::Relaxed);
-        }
+        self.worker.cancel(());
     }
 
     /// Blocks until a running sweep has finished (for tests and screenshots).
     pub fn wait(&mut self, session: &Session) {
-        while self.running.is_some() && !self.poll(session) {
-            thread::sleep(std::time::Duration::from_millis(5));
+        let done = self.worker.wait(WAIT);
+        self.accept(done, session);
+    }
+    /// The characteristic picker: the maneuver's own characteristics, whatever they
+    /// are; a new choice re-ranks the finished sweep and shows its tornado.
+    fn characteristic_picker(&mut self, ui: &mut egui::Ui, maneuver: Option<&Maneuver>) {
+        let label = ui.label("Tornado of");
+        // The finished sweep's columns, or the maneuver's characteristics before one.
+        let names = match &self.runs {
+            Some(runs) => runs.characteristics.clone(),
+            None => maneuver.map(characteristics_of).unwrap_or_default(),
+        };
+        let selected = self
+            .characteristic
+            .filter(|c| names.contains(c))
+            .or_else(|| maneuver.and_then(default_characteristic));
+        let before = self.characteristic;
+        egui::ComboBox::from_id_salt("sensitivity characteristic")
+            .selected_text(selected.map_or_else(String::new, Characteristic::label))
+            .show_ui(ui, |ui| {
+                for name in names {
+                    ui.selectable_value(&mut self.characteristic, Some(name), name.label());
+                }
+            })
+            .response
+            .labelled_by(label.id);
+        if self.characteristic.is_none() {
+            self.characteristic = selected;
+        }
+        if self.characteristic != before && before.is_some() {
+            self.chart = Chart::Tornado;
+            self.rank();
         }
     }
 
     /// The controls, the progress and the chart. Returns the key of the coefficient
-    /// whose bar was clicked.
+    /// whose cell or bar was clicked.
     fn show(
         &mut self,
         ui: &mut egui::Ui,
@@ -229,32 +350,6 @@ impl SensitivityView {
     ) -> Option<String> {
         let maneuver = session.editor.maneuver().ok();
         ui.horizontal(|ui| {
-            let label = ui.label("Characteristic");
-            let names = maneuver
-                .as_ref()
-                .map(characteristics_of)
-                .unwrap_or_default();
-            let selected = self
-                .characteristic
-                .filter(|c| names.contains(c))
-                .or_else(|| maneuver.as_ref().and_then(default_characteristic));
-            let title = |c: Characteristic| c.label();
-            let before = self.characteristic;
-            egui::ComboBox::from_id_salt("sensitivity characteristic")
-                .selected_text(selected.map_or_else(String::new, title))
-                .show_ui(ui, |ui| {
-                    for name in names {
-                        ui.selectable_value(&mut self.characteristic, Some(name), title(name));
-                    }
-                })
-                .response
-                .labelled_by(label.id);
-            if self.characteristic.is_none() {
-                self.characteristic = selected;
-            }
-            if self.characteristic != before && before.is_some() {
-                self.rank();
-            }
             ui.label("±");
             ui.add(
                 egui::DragValue::new(&mut self.percent)
@@ -273,34 +368,66 @@ impl SensitivityView {
             if self.is_running() && ui.button("Cancel").clicked() {
                 self.cancel();
             }
-            if let Some(progress) = &self.running {
-                let total = progress.total.load(Ordering::Relaxed).max(1);
-                let done = progress.done.load(Ordering::Relaxed);
+            if let Some((done, total)) = self.worker.progress(()) {
                 ui.add(
-                    egui::ProgressBar::new(done as f32 / total as f32)
+                    egui::ProgressBar::new(done as f32 / total.max(1) as f32)
                         .desired_width(220.0)
                         .text(format!("{done} of {total} runs")),
                 );
             }
         });
+        ui.horizontal(|ui| {
+            let mut chart = self.chart;
+            ui.selectable_value(&mut chart, Chart::HeatMap, "Heat map")
+                .on_hover_text("every characteristic at once; click a cell for its tornado");
+            ui.selectable_value(&mut chart, Chart::Tornado, "Tornado")
+                .on_hover_text("one characteristic's ranking; click a bar to select its slider");
+            self.show_chart(chart);
+            ui.separator();
+            self.characteristic_picker(ui, maneuver.as_ref());
+        });
         if let Some(problem) = &self.problem {
             ui.colored_label(egui::Color32::DARK_RED, problem);
         }
-        let Some(sweep) = self.sweep.clone() else {
+        if let Some(line) = self.runs.as_ref().and_then(|r| left_out_line(&r.left_out)) {
+            ui.label(egui::RichText::new(line).small());
+        }
+        if self.figures.is_empty() {
             ui.add_space(12.0);
             ui.label(
-                "Run a sweep to see which coefficients move the chosen characteristic most: \
-                 each is set to -p % and +p % of its value in turn and the maneuver re-simulated. \
-                 Click a bar to select its slider.",
+                "Run a sweep to see which coefficients move which characteristic: each is set \
+                 to -p % and +p % of its value in turn and the maneuver re-simulated. The heat \
+                 map shows every characteristic at once; click a cell for that \
+                 characteristic's tornado and the coefficient's slider.",
             );
             return None;
-        };
-        let clicked = self
+        }
+        let point = self
             .plot
-            .show(ui, render_state, &self.figures, self.revision);
-        clicked
-            .and_then(|point| tornado::row_at(&sweep, DEFAULT_BARS, point))
-            .map(|row| row.key.clone())
+            .show(ui, render_state, &self.figures, self.revision)?;
+        match self.chart {
+            Chart::HeatMap => {
+                let (row, column) = heat_map::cell_at(self.matrix.as_ref()?, DEFAULT_ROWS, point)?;
+                self.open_cell(row, column)
+            }
+            Chart::Tornado => tornado::row_at(self.sweep.as_ref()?, DEFAULT_BARS, point)
+                .map(|row| row.key.clone()),
+        }
+    }
+}
+
+/// Outlines the heat map's cell (row, column), as [`heat_map::figure`] drew it.
+fn outline_cell(figure: &mut Figure, matrix: &Matrix, row: usize, column: usize) {
+    let index = row * matrix.characteristics.len() + column;
+    if let Some(shape) = figure
+        .panels
+        .first_mut()
+        .and_then(|p| p.shapes.get_mut(index))
+    {
+        shape.outline = Some(LineStyle {
+            width: 3.0,
+            ..LineStyle::solid(Color::BLACK)
+        });
     }
 }
 
@@ -331,5 +458,15 @@ impl AppView for SensitivityView {
 
     fn fit(&mut self) {
         self.plot.fit();
+    }
+
+    fn is_busy(&self) -> bool {
+        self.is_running()
+    }
+
+    fn start_for_screenshot(&mut self, session: &Session, ctx: &egui::Context) {
+        if self.matrix.is_none() && !self.is_running() && self.problem.is_none() {
+            self.start(session, Some(ctx));
+        }
     }
 }

@@ -9,10 +9,10 @@ use std::sync::Arc;
 use eframe::egui;
 
 use super::{AppView, ViewContext};
+use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
 use crate::app::run_identity::RunIdentity;
 use crate::app::session::Session;
-use crate::app::trials_worker::TrialsWorker;
 use crate::condition::Condition;
 use crate::model::ship::Ship;
 use crate::plot::color::Color;
@@ -20,15 +20,17 @@ use crate::plot::figure::{Figure, LineStyle};
 use crate::plot::figures::trials_report::{self, FAIL_COLOR, PASS_COLOR};
 use crate::ship::file::ShipFile;
 use crate::ship::validate::validate;
-use crate::trials::{Side, TrialsReport, Verdict};
+use crate::trials::{Side, TrialsError, TrialsReport, Verdict, run_trials};
 use crate::units::knots_to_m_s;
+
+type TrialsResult = Result<Arc<TrialsReport>, Arc<TrialsError>>;
 
 /// What one identity's trials were last asked for.
 type Request = (ShipFile, Condition, f64);
 
 #[derive(Default)]
 pub struct TrialsView {
-    worker: TrialsWorker,
+    worker: Background<RunIdentity, TrialsResult>,
     requested: [Option<Request>; 2],
     reports: [Option<Arc<TrialsReport>>; 2],
     problems: [Option<String>; 2],
@@ -85,13 +87,17 @@ impl TrialsView {
                 self.reports[i] = None;
                 continue;
             }
-            self.worker.request(
-                identity,
-                Ship::from_file(file),
-                session.condition,
-                knots_to_m_s(session.speed_kn),
-                wake.cloned(),
-            );
+            if let Some(ctx) = wake {
+                self.worker.set_wake(repaint(ctx));
+            }
+            let ship = Ship::from_file(file);
+            let (condition, speed_m_s) = (session.condition, knots_to_m_s(session.speed_kn));
+            // The trials spread over rayon's pool.
+            self.worker.request(identity, move |_| {
+                run_trials(&ship, condition, speed_m_s)
+                    .map(Arc::new)
+                    .map_err(Arc::new)
+            });
         }
     }
 
@@ -107,17 +113,18 @@ impl TrialsView {
         self.accept(done);
     }
 
-    fn accept(
-        &mut self,
-        done: Vec<(RunIdentity, crate::app::trials_worker::TrialsResult)>,
-    ) -> bool {
+    fn accept(&mut self, done: Vec<(RunIdentity, Result<TrialsResult, WorkerFailed>)>) -> bool {
         let arrived = !done.is_empty();
         for (identity, result) in done {
             let i = slot(identity);
             match result {
-                Ok(report) => {
+                Ok(Ok(report)) => {
                     self.reports[i] = Some(report);
                     self.problems[i] = None;
+                }
+                Ok(Err(e)) => {
+                    self.reports[i] = None;
+                    self.problems[i] = Some(e.to_string());
                 }
                 Err(e) => {
                     self.reports[i] = None;
@@ -308,5 +315,9 @@ impl AppView for TrialsView {
 
     fn fit(&mut self) {
         self.plot.fit();
+    }
+
+    fn is_busy(&self) -> bool {
+        self.worker.is_busy()
     }
 }
