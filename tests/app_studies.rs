@@ -134,7 +134,7 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
     assert!(failed <= 2, "{failed} of 20 failed");
     assert_eq!(d.count, 20 - failed);
     harness.get_by_label_contains(&format!(
-        "20 samples of {} coefficients ({failed} failed)",
+        "20 samples of {} coefficients ({failed} failed",
         core.coefficients.len()
     ));
     assert!(d.p5 < d.p50 && d.p50 < d.p95, "{d:?}");

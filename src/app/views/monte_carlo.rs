@@ -291,14 +291,21 @@ impl MonteCarloView {
         });
     }
 
-    /// One line on the study: samples, failures and redraws.
+    /// One line on the study: samples, failures (the first one's reason) and redraws.
     fn summary(study: &MonteCarlo) -> String {
-        let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
+        let failures: Vec<_> = study
+            .samples
+            .iter()
+            .filter_map(|s| s.outcome.as_ref().err())
+            .collect();
+        let first = failures
+            .first()
+            .map_or(String::new(), |e| format!(", the first: {e}"));
         format!(
-            "{} samples of {} coefficients ({} failed); {} draws rejected by the ship file's validation and drawn again.",
+            "{} samples of {} coefficients ({} failed{first}); {} draws rejected by the ship file's validation and drawn again.",
             study.samples.len(),
             study.coefficients.len(),
-            failed,
+            failures.len(),
             study.redraws()
         )
     }

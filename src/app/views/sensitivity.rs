@@ -248,6 +248,15 @@ impl SensitivityView {
         let figure = match self.chart {
             Chart::HeatMap => self.matrix.as_ref().map(|matrix| {
                 let mut figure = heat_map::figure(matrix, &self.context, DEFAULT_ROWS);
+                // The scale and what was left out are in the window's own text, above
+                // the plot (`color_key`): the figure's long caption would shrink to fit.
+                if let Some(panel) = figure.panels.first_mut() {
+                    panel.title = format!(
+                        "the {} of {} coefficients with the largest |E|, largest first",
+                        DEFAULT_ROWS.min(matrix.rows.len()),
+                        matrix.rows.len()
+                    );
+                }
                 if let Some((row, column)) = self.selected_cell {
                     outline_cell(&mut figure, matrix, row, column);
                 }
@@ -390,7 +399,10 @@ impl SensitivityView {
             ui.colored_label(egui::Color32::DARK_RED, problem);
         }
         if let Some(line) = self.runs.as_ref().and_then(|r| left_out_line(&r.left_out)) {
-            ui.label(egui::RichText::new(line).small());
+            ui.label(line);
+        }
+        if let (Chart::HeatMap, Some(matrix)) = (self.chart, &self.matrix) {
+            color_key(ui, matrix);
         }
         if self.figures.is_empty() {
             ui.add_space(12.0);
@@ -414,6 +426,33 @@ impl SensitivityView {
                 .map(|row| row.key.clone()),
         }
     }
+}
+
+/// The heat map's colour key: what E is, and swatches from -limit to +limit.
+fn color_key(ui: &mut egui::Ui, matrix: &Matrix) {
+    let limit = heat_map::scale_limit(matrix, DEFAULT_ROWS);
+    ui.horizontal(|ui| {
+        ui.label(format!(
+            "E = (dy/y)/(dc/c) from the ±{} % runs:",
+            matrix.percent
+        ));
+        for fraction in [-1.0, -0.5, 0.0, 0.5, 1.0] {
+            let e = fraction * limit;
+            let color = heat_map::color_of(e, limit);
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(22.0, 14.0), egui::Sense::hover());
+            ui.painter().rect_filled(
+                rect,
+                0.0,
+                egui::Color32::from_rgb(color.r, color.g, color.b),
+            );
+            ui.label(if e == 0.0 {
+                "0".to_owned()
+            } else {
+                format!("{e:+}")
+            });
+        }
+        ui.label("(full colour at and beyond the ends; grey: not computed)");
+    });
 }
 
 /// Outlines the heat map's cell (row, column), as [`heat_map::figure`] drew it.

@@ -28,9 +28,9 @@ pub fn color_of(e: f64, limit: f64) -> Color {
     )
 }
 
-/// The scale's end: the largest |elasticity| shown, rounded up to a round number so
-/// that the legend reads plainly.
-fn scale_limit(matrix: &Matrix, rows: usize) -> f64 {
+/// The scale's end: the largest |elasticity| of the first `rows` rows, rounded up to a
+/// round number so that the key reads plainly.
+pub fn scale_limit(matrix: &Matrix, rows: usize) -> f64 {
     let largest = matrix
         .rows
         .iter()

@@ -16,15 +16,17 @@ pub const BINS: usize = 20;
 const BAND: Color = Color::SERIES[0].with_alpha(70);
 const MEDIAN: Color = Color::SERIES[0];
 const NOMINAL: Color = Color::BLACK;
+/// The histograms' y axis reaches this many times the tallest bar, leaving the legend
+/// its own space.
+const LEGEND_HEADROOM: f64 = 1.7;
 
 /// The track panel: y0 across, x0 up, as the trajectory figure.
 fn envelope_panel(study: &MonteCarlo) -> Panel {
     let envelope = study.envelope();
+    // The band's construction (across the median) is in the legend: a long title
+    // would shrink to fit a narrow panel.
     let mut panel = Panel::new(
-        format!(
-            "Tracks of {} samples: 5-95 % band across the median",
-            study.samples.len()
-        ),
+        format!("Tracks of {} samples", study.samples.len()),
         Axis::new("y0 (m)"),
         Axis::new("x0 (m)"),
     );
@@ -86,10 +88,12 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
         let bin = (((v - low) / width) as usize).min(BINS - 1);
         counts[bin] += 1;
     }
+    let top = counts.iter().copied().max().unwrap_or(1) as f64;
+    // Headroom above the tallest bar for the legend, which would cover it.
     let mut panel = Panel::new(
         format!("{} of {} samples", characteristic.title(), values.len()),
         Axis::new(characteristic.label()),
-        Axis::new("samples"),
+        Axis::with_range("samples", 0.0, LEGEND_HEADROOM * top),
     );
     for (bin, count) in counts.iter().enumerate() {
         let x0 = low + bin as f64 * width;
@@ -100,7 +104,6 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
             outline: None,
         });
     }
-    let top = counts.iter().copied().max().unwrap_or(1) as f64;
     for (label, x, dash) in [
         ("5 %", percentile(&values, 5.0), Dash::Dotted),
         ("95 %", percentile(&values, 95.0), Dash::Dotted),
