@@ -57,6 +57,8 @@ pub struct SensitivityView {
     pub sweep: Option<Arc<Sweep>>,
     /// The heat map's cell last clicked: (row of the matrix, column).
     selected_cell: Option<(usize, usize)>,
+    /// What the tornado shows and how it ranks, above the plot.
+    tornado_note: String,
     /// The ship, condition and maneuver the runs were made for, for titles, and the
     /// coefficients edited then, for the caption.
     context: String,
@@ -79,6 +81,7 @@ impl Default for SensitivityView {
             matrix: None,
             sweep: None,
             selected_cell: None,
+            tornado_note: String::new(),
             context: String::new(),
             caption: String::new(),
             figures: Arc::new(Vec::new()),
@@ -262,10 +265,15 @@ impl SensitivityView {
                 }
                 figure
             }),
-            Chart::Tornado => self
-                .sweep
-                .as_ref()
-                .map(|sweep| tornado::figure(sweep, &self.context, DEFAULT_BARS)),
+            Chart::Tornado => self.sweep.as_ref().map(|sweep| {
+                let mut figure = tornado::figure(sweep, &self.context, DEFAULT_BARS);
+                // Its long caption (base value, ranking, what is not shown) goes to
+                // the window's own text, which wraps instead of shrinking.
+                if let Some(panel) = figure.panels.first_mut() {
+                    self.tornado_note = std::mem::take(&mut panel.title);
+                }
+                figure
+            }),
         };
         self.figures = Arc::new(
             figure
@@ -401,8 +409,12 @@ impl SensitivityView {
         if let Some(line) = self.runs.as_ref().and_then(|r| left_out_line(&r.left_out)) {
             ui.label(line);
         }
-        if let (Chart::HeatMap, Some(matrix)) = (self.chart, &self.matrix) {
-            color_key(ui, matrix);
+        match (self.chart, &self.matrix) {
+            (Chart::HeatMap, Some(matrix)) => color_key(ui, matrix),
+            (Chart::Tornado, _) if self.sweep.is_some() => {
+                ui.label(self.tornado_note.as_str());
+            }
+            _ => {}
         }
         if self.figures.is_empty() {
             ui.add_space(12.0);
