@@ -155,6 +155,18 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
         3,
         "the envelope and two histograms"
     );
+    // The table's switch adds the tactical diameter's histogram, of the samples that
+    // reach it.
+    harness
+        .state_mut()
+        .monte_carlo_mut()
+        .toggle_histogram(Characteristic::TacticalDiameter);
+    let figures = harness.state_mut().current_figures();
+    assert_eq!(figures[0].panels.len(), 4);
+    assert_eq!(
+        figures[0].panels[3].title,
+        format!("tactical diameter of {} samples", d.count)
+    );
 
     // A large study, cancelled: it says so and the finished one stays.
     harness.state_mut().monte_carlo_mut().samples = 50_000;
