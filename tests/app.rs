@@ -9,32 +9,14 @@
 )]
 
 use eframe::egui::accesskit::Role;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
-use quadrant::app::{ExportFormat, GuiOptions, QuadrantApp};
+use quadrant::app::{ExportFormat, QuadrantApp};
 use quadrant::characteristics::{Characteristic, Characteristics};
-use quadrant::maneuver::Maneuver;
 
-fn harness(maneuver: &str, view: View) -> Harness<'static, QuadrantApp> {
-    let options = GuiOptions {
-        maneuver: Some(Maneuver::parse(maneuver).unwrap()),
-        view: Some(view),
-        ..GuiOptions::default()
-    };
-    let app = QuadrantApp::from_options(&options).unwrap();
-    let mut harness = Harness::builder()
-        .with_size(eframe::egui::vec2(1280.0, 800.0))
-        .wgpu()
-        .build_eframe(move |cc| {
-            app.with_window_samples(1)
-                .with_painted_backdrop()
-                .attach(cc)
-        });
-    harness.state_mut().session.wait();
-    harness.run();
-    harness
-}
+#[path = "common/app_harness.rs"]
+mod app_harness;
+use app_harness::{click_at, harness};
 
 fn tactical_diameter(run: Option<&quadrant::maneuver::ManeuverRun>) -> f64 {
     let run = run.unwrap();
@@ -142,20 +124,12 @@ fn a_sensitivity_sweep_ranks_k_lr_and_its_bar_selects_the_slider() {
         rank("ideal_fluid.X_vv_bis")
     );
     assert_eq!(harness.state_mut().current_figures().len(), 1);
-    // A click on the top bar selects its coefficient in the panel.
+    // A click on the top bar of the tornado selects its coefficient in the panel.
+    harness.get_by_label("Tornado").click();
+    harness.run_steps(3);
     let top = sweep.rows[0].key.clone();
     let at = harness.state().sensitivity().bar_position(0).unwrap();
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.event(eframe::egui::Event::PointerButton {
-        pos: at,
-        button: eframe::egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: eframe::egui::Modifiers::NONE,
-    });
-    harness.run_steps(3);
+    click_at(&mut harness, at);
     assert_eq!(harness.state().selected_coefficient(), Some(top.as_str()));
 }
 
@@ -519,21 +493,6 @@ fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs
     assert_ne!(by_diameter.base, by_advance.base);
 }
 
-/// Presses and releases the primary button at `at` on a plot, a frame apart.
-fn click_plot_at(harness: &mut Harness<'static, QuadrantApp>, at: eframe::egui::Pos2) {
-    harness.hover_at(at);
-    harness.run_steps(1);
-    harness.drag_at(at);
-    harness.run_steps(1);
-    harness.event(eframe::egui::Event::PointerButton {
-        pos: at,
-        button: eframe::egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: eframe::egui::Modifiers::NONE,
-    });
-    harness.run_steps(2);
-}
-
 #[test]
 fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
     let mut harness = harness("zigzag:20/20", View::Playback);
@@ -545,7 +504,7 @@ fn a_click_in_a_time_plot_moves_the_cursor_and_play_advances_it() {
         .playback()
         .to_screen(2, [200.0, 0.0])
         .unwrap();
-    click_plot_at(&mut harness, at);
+    click_at(&mut harness, at);
     let t = harness.state().cursor().time_s;
     // One point of the pointer is well under a second at this plot's scale.
     assert!((t - 200.0).abs() < 2.0, "cursor at {t} s");
@@ -579,7 +538,7 @@ fn the_time_histories_and_trajectory_share_the_playback_cursor() {
     harness.run_steps(2);
     // Panel 0 is the rudder angle against time: click at t = 150 s on its zero line.
     let at = harness.state().plot_position(0, [150.0, 0.0]).unwrap();
-    click_plot_at(&mut harness, at);
+    click_at(&mut harness, at);
     let t = harness.state().cursor().time_s;
     assert!((t - 150.0).abs() < 2.0, "cursor at {t} s");
     // Every time plot has the cursor's line at t, the last series of each panel.

@@ -1,6 +1,7 @@
 //! The desktop app: egui around the simulation core, a slider for every coefficient,
 //! live re-simulation against a ghost of the file's values, and exports through rfd.
 
+mod background;
 pub mod cursor_controls;
 mod export;
 mod export_menu;
@@ -13,10 +14,8 @@ mod screenshot;
 pub mod session;
 mod status_bar;
 pub mod time_cursor;
-mod trials_worker;
 mod ui;
 pub mod views;
-mod worker;
 
 use std::path::PathBuf;
 
