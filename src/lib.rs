@@ -25,6 +25,7 @@ pub mod self_propulsion;
 pub mod sensitivity;
 pub mod ship;
 pub mod simulation;
+pub mod study;
 pub mod toml_source;
 pub mod trials;
 pub mod units;

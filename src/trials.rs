@@ -82,6 +82,20 @@ impl Trial {
         Trial::InitialTurningPort,
     ];
 
+    /// The trials a criterion judges: [`Trial::ALL`] without the spiral and the
+    /// pull-out, which have none (what a study of the trials runs, [`run_trial_set`]).
+    pub const CRITERIA: [Trial; 9] = [
+        Trial::TurningStarboard,
+        Trial::TurningPort,
+        Trial::CrashStop,
+        Trial::Zigzag10Starboard,
+        Trial::Zigzag10Port,
+        Trial::Zigzag20Starboard,
+        Trial::Zigzag20Port,
+        Trial::InitialTurningStarboard,
+        Trial::InitialTurningPort,
+    ];
+
     pub fn title(self) -> &'static str {
         match self {
             Trial::TurningStarboard => "turning circle to starboard",
@@ -161,7 +175,7 @@ pub struct TrialsReport {
     pub verdicts: Vec<Verdict>,
     pub spiral: SpiralResult,
     pub pullout: PulloutResult,
-    /// Every run, in [`Trial::ALL`] order.
+    /// Every run, in the order of the set run ([`Trial::ALL`] for [`run_trials`]).
     pub runs: Vec<(Trial, ManeuverRun)>,
 }
 
@@ -248,6 +262,19 @@ pub fn run_trials(
     condition: Condition,
     speed_m_s: f64,
 ) -> Result<TrialsReport, TrialsError> {
+    run_trial_set(ship, condition, speed_m_s, &Trial::ALL)
+}
+
+/// Runs the trials of `set` in parallel at `speed_m_s` and judges every criterion on
+/// them. A criterion whose trials are not in the set has no value and fails; the
+/// spiral and pull-out results stay empty unless the set has them. With
+/// [`Trial::CRITERIA`] it is the MSC.137 verdict without the spiral and pull-out.
+pub fn run_trial_set(
+    ship: &Ship,
+    condition: Condition,
+    speed_m_s: f64,
+    set: &[Trial],
+) -> Result<TrialsReport, TrialsError> {
     if !(speed_m_s > 0.0 && speed_m_s.is_finite()) {
         return Err(TrialsError::NoSpeed);
     }
@@ -256,7 +283,7 @@ pub fn run_trials(
         EngineControl::ConstantSteam => condition,
         EngineControl::ConstantRate => Condition::Csrs,
     };
-    let runs = Trial::ALL
+    let runs = set
         .par_iter()
         .map(|&trial| {
             let run_condition = match trial {
@@ -272,6 +299,10 @@ pub fn run_trials(
                     source,
                 })
         })
+        .collect::<Vec<_>>()
+        // The first failure in the set's order, not the first to finish, so that the
+        // message is the same on every run.
+        .into_iter()
         .collect::<Result<Vec<_>, _>>()?;
     let length_m = ship.hull.length_m;
     let mut report = TrialsReport {

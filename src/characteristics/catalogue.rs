@@ -58,6 +58,14 @@ pub enum Characteristic {
     PulloutStarboardResidualYawRate,
     PulloutPortSteadyYawRate,
     PulloutPortResidualYawRate,
+    // The margins of the MSC.137 criteria (limit - value; positive passes).
+    AdvanceMargin,
+    TacticalDiameterMargin,
+    InitialTurningReachMargin,
+    Zigzag10FirstOvershootMargin,
+    Zigzag10SecondOvershootMargin,
+    Zigzag20FirstOvershootMargin,
+    StoppingTrackReachMargin,
 }
 
 /// What the catalogue says of one characteristic.
@@ -88,10 +96,81 @@ const fn entry(
     }
 }
 
+/// The entries of [`Characteristic::TRIALS_MARGINS`], in its order: each keyed by its
+/// criterion's `trials --json` name and `_margin`, in the criterion's unit.
+const MARGIN_ENTRIES: [Entry; 7] = [
+    entry(
+        "advance_over_L_margin",
+        "MSC.137 margin: advance, 35 deg turn",
+        "",
+        "L",
+    ),
+    entry(
+        "tactical_diameter_over_L_margin",
+        "MSC.137 margin: tactical diameter, 35 deg turn",
+        "",
+        "L",
+    ),
+    entry(
+        "initial_turning_reach_over_L_margin",
+        "MSC.137 margin: initial turning, track to 10 deg heading",
+        "",
+        "L",
+    ),
+    entry(
+        "zigzag10_first_overshoot_deg_margin",
+        "MSC.137 margin: 10/10 zigzag, first overshoot",
+        "",
+        "deg",
+    ),
+    entry(
+        "zigzag10_second_overshoot_deg_margin",
+        "MSC.137 margin: 10/10 zigzag, second overshoot",
+        "",
+        "deg",
+    ),
+    entry(
+        "zigzag20_first_overshoot_deg_margin",
+        "MSC.137 margin: 20/20 zigzag, first overshoot",
+        "",
+        "deg",
+    ),
+    entry(
+        "stopping_track_reach_over_L_margin",
+        "MSC.137 margin: crash stop, track reach",
+        "",
+        "L",
+    ),
+];
+
+/// The entry of a criterion's margin (any other characteristic gets the first; only
+/// margins are passed).
+fn margin_entry(margin: Characteristic) -> Entry {
+    let index = Characteristic::TRIALS_MARGINS
+        .iter()
+        .position(|m| *m == margin)
+        .unwrap_or(0);
+    MARGIN_ENTRIES[index]
+}
+
 impl Characteristic {
+    /// The margins of the MSC.137 criteria, limit - value in the criterion's unit
+    /// (positive: it passes), in the order of `trials::Criterion::ALL`: the
+    /// characteristics of the trials as a study's subject (`study::StudySubject`).
+    pub const TRIALS_MARGINS: [Characteristic; 7] = [
+        Characteristic::AdvanceMargin,
+        Characteristic::TacticalDiameterMargin,
+        Characteristic::InitialTurningReachMargin,
+        Characteristic::Zigzag10FirstOvershootMargin,
+        Characteristic::Zigzag10SecondOvershootMargin,
+        Characteristic::Zigzag20FirstOvershootMargin,
+        Characteristic::StoppingTrackReachMargin,
+    ];
+
     /// Every characteristic: Table 4's, then Table 5's, then the crashback's, each in
-    /// its table's column order, then the trials' maneuvers' in their report order.
-    pub const ALL: [Characteristic; 43] = [
+    /// its table's column order, then the trials' maneuvers' in their report order,
+    /// then the margins of the trials' criteria.
+    pub const ALL: [Characteristic; 50] = [
         Characteristic::TimeToFirstExecute,
         Characteristic::FirstExecuteToCheck,
         Characteristic::CheckToZeroHeading,
@@ -135,6 +214,13 @@ impl Characteristic {
         Characteristic::PulloutStarboardResidualYawRate,
         Characteristic::PulloutPortSteadyYawRate,
         Characteristic::PulloutPortResidualYawRate,
+        Characteristic::AdvanceMargin,
+        Characteristic::TacticalDiameterMargin,
+        Characteristic::InitialTurningReachMargin,
+        Characteristic::Zigzag10FirstOvershootMargin,
+        Characteristic::Zigzag10SecondOvershootMargin,
+        Characteristic::Zigzag20FirstOvershootMargin,
+        Characteristic::StoppingTrackReachMargin,
     ];
 
     pub fn entry(self) -> Entry {
@@ -277,6 +363,13 @@ impl Characteristic {
                 "",
                 "deg/s",
             ),
+            C::AdvanceMargin
+            | C::TacticalDiameterMargin
+            | C::InitialTurningReachMargin
+            | C::Zigzag10FirstOvershootMargin
+            | C::Zigzag10SecondOvershootMargin
+            | C::Zigzag20FirstOvershootMargin
+            | C::StoppingTrackReachMargin => margin_entry(self),
         }
     }
 

@@ -144,9 +144,16 @@ mod tests {
         let reverse = of("reverse-spiral:0.6");
         let pullout = of("pullout:20");
         assert_eq!(pullout.len(), 4);
-        // Together they are the whole catalogue, in its order.
+        // Together with the trials' margins they are the whole catalogue, in its order.
         let all: Vec<_> = [
-            zigzag, turning, crashback, initial, spiral, reverse, pullout,
+            zigzag,
+            turning,
+            crashback,
+            initial,
+            spiral,
+            reverse,
+            pullout,
+            Characteristic::TRIALS_MARGINS.to_vec(),
         ]
         .concat();
         assert_eq!(all, Characteristic::ALL.to_vec());

@@ -1,6 +1,8 @@
 //! The criteria of the IMO Standards for Ship Manoeuvrability (MSC.137(76), Sect. 5.3),
 //! their limits as functions of L/V, and the verdict on each (docs/trials.md).
 
+use crate::characteristics::Characteristic;
+
 /// The side a value was measured on, or ahead for the stopping test; both where the
 /// two sides tie (a symmetric ship).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -118,6 +120,28 @@ impl Criterion {
         }
     }
 
+    /// The catalogue's characteristic for this criterion's margin, limit - value in
+    /// [`Criterion::unit`], keyed `{name}_margin` (what a sensitivity sweep or a Monte
+    /// Carlo study of the trials reports).
+    pub fn margin(self) -> Characteristic {
+        match self {
+            Criterion::Advance => Characteristic::AdvanceMargin,
+            Criterion::TacticalDiameter => Characteristic::TacticalDiameterMargin,
+            Criterion::InitialTurningReach => Characteristic::InitialTurningReachMargin,
+            Criterion::Zigzag10FirstOvershoot => Characteristic::Zigzag10FirstOvershootMargin,
+            Criterion::Zigzag10SecondOvershoot => Characteristic::Zigzag10SecondOvershootMargin,
+            Criterion::Zigzag20FirstOvershoot => Characteristic::Zigzag20FirstOvershootMargin,
+            Criterion::StoppingTrackReach => Characteristic::StoppingTrackReachMargin,
+        }
+    }
+
+    /// The criterion whose margin `characteristic` is.
+    pub fn of_margin(characteristic: Characteristic) -> Option<Criterion> {
+        Criterion::ALL
+            .into_iter()
+            .find(|c| c.margin() == characteristic)
+    }
+
     /// The limit at this L/V (s). Only the 10/10 zigzag's depend on it; the standard's
     /// turning, initial-turning and stopping limits are fixed multiples of L.
     pub fn limit(self, l_over_v_s: f64) -> f64 {
@@ -188,6 +212,19 @@ impl Verdict {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn margins_are_keyed_by_the_criterion_name_in_its_unit() {
+        let margins: Vec<Characteristic> = Criterion::ALL.iter().map(|c| c.margin()).collect();
+        assert_eq!(margins, Characteristic::TRIALS_MARGINS.to_vec());
+        for criterion in Criterion::ALL {
+            let margin = criterion.margin();
+            assert_eq!(margin.key(), format!("{}_margin", criterion.name()));
+            assert_eq!(margin.unit(), criterion.unit());
+            assert_eq!(Criterion::of_margin(margin), Some(criterion));
+        }
+        assert_eq!(Criterion::of_margin(Characteristic::Advance), None);
+    }
 
     #[test]
     fn the_worst_side_decides_and_a_missing_value_fails() {
