@@ -1,6 +1,7 @@
 //! Speed of a Monte Carlo study: 1000 samples of the tanker's 35 deg turning circle,
 //! CSRS, every hydrodynamic and machinery coefficient drawn (normal, 5 %), on rayon's
-//! pool (target 2 s on 2 cores).
+//! pool (target 2 s on 2 cores); and 100 samples of the MSC.137 trials (nine runs
+//! each, the criteria's verdicts kept).
 //! Run: cargo bench --no-default-features --bench monte_carlo
 
 use std::hint::black_box;
@@ -9,7 +10,7 @@ use std::sync::atomic::AtomicBool;
 use criterion::{Criterion, criterion_group, criterion_main};
 use quadrant::condition::Condition;
 use quadrant::maneuver::Maneuver;
-use quadrant::monte_carlo::{Distribution, MonteCarloSetup, monte_carlo};
+use quadrant::monte_carlo::{Distribution, MonteCarloSetup, StudySubject, monte_carlo};
 use quadrant::ship::io::parse_ship_file;
 
 fn benches(c: &mut Criterion) {
@@ -20,8 +21,8 @@ fn benches(c: &mut Criterion) {
     };
     let setup = MonteCarloSetup {
         condition: Condition::Csrs,
-        maneuver: match Maneuver::parse("turning:-35") {
-            Ok(m) => m,
+        subject: match Maneuver::parse("turning:-35") {
+            Ok(m) => m.into(),
             Err(e) => panic!("{e}"),
         },
         samples: 1000,
@@ -35,6 +36,15 @@ fn benches(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("turning:-35, 1000 samples", |b| {
         b.iter(|| monte_carlo(black_box(&file), black_box(&setup), &|_, _| {}, &go))
+    });
+    // The trials: nine runs per sample, so a tenth of the samples.
+    let trials = MonteCarloSetup {
+        subject: StudySubject::Trials,
+        samples: 100,
+        ..setup.clone()
+    };
+    group.bench_function("MSC.137 trials, 100 samples", |b| {
+        b.iter(|| monte_carlo(black_box(&file), black_box(&trials), &|_, _| {}, &go))
     });
     group.finish();
 }

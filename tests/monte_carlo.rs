@@ -19,7 +19,7 @@ use quadrant::monte_carlo::{Distribution, MonteCarlo, MonteCarloSetup, monte_car
 fn study(maneuver: &str, samples: usize, spread_percent: f64, seed: u64) -> MonteCarlo {
     let setup = MonteCarloSetup {
         condition: Condition::Csrs,
-        maneuver: Maneuver::parse(maneuver).unwrap(),
+        subject: Maneuver::parse(maneuver).unwrap().into(),
         samples,
         spread_percent,
         distribution: Distribution::Normal,

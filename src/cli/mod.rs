@@ -116,6 +116,22 @@ fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
     })
 }
 
+/// The subject of a study (`sensitivity`, `montecarlo`): the maneuver given, or the
+/// MSC.137 trials (`--trials`) at the ship file's approach speed; with its name for
+/// titles and messages ("turning:-35", "MSC.137 trials at 15.0 kn").
+fn subject_of(
+    maneuver: Option<&ManeuverArg>,
+    file: &ShipFile,
+) -> (quadrant::study::StudySubject, String) {
+    match maneuver {
+        Some(m) => (m.maneuver.clone().into(), m.spec.clone()),
+        None => (
+            quadrant::study::StudySubject::Trials,
+            format!("MSC.137 trials at {:.1} kn", file.approach_speed_kn),
+        ),
+    }
+}
+
 /// `--duration`, refused above the longest run the history holds.
 fn check_duration(duration_s: Option<f64>) -> Result<Option<f64>, String> {
     use quadrant::maneuver::MAX_RUN_DURATION_S;

@@ -1,21 +1,25 @@
 //! `quadrant montecarlo`: every coefficient of the chosen groups drawn around its file
 //! value, each draw simulated, and the spread of every characteristic (mean, 5, 50 and
 //! 95 %), the rank correlation of each coefficient with each characteristic, the
-//! samples as CSV, and the tracks' envelope with histograms as a figure. The same
-//! seed gives byte-identical output.
+//! samples as CSV, and the tracks' envelope with histograms as a figure. With
+//! `--trials` each sample runs the MSC.137 set, the characteristics are the criteria's
+//! margins, and the probability of passing each criterion is reported. The same seed
+//! gives byte-identical output.
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
 use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristic;
 use quadrant::coefficients::Group;
+use quadrant::monte_carlo::statistics::PassRate;
 use quadrant::monte_carlo::{
     Distribution, MonteCarlo, MonteCarloError, MonteCarloSetup, SPREAD_RANGE, monte_carlo,
 };
 
 #[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("subject").required(true).args(["maneuver", "trials"])))]
 pub struct MonteCarloArgs {
     #[command(flatten)]
     ship: ShipArgs,
@@ -24,7 +28,13 @@ pub struct MonteCarloArgs {
     condition: quadrant::condition::Condition,
     /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
-    maneuver: ManeuverArg,
+    maneuver: Option<ManeuverArg>,
+    /// Run the MSC.137 trials on each sample instead of a maneuver (the set of
+    /// `quadrant trials` without spiral and pull-out, at the approach speed): the
+    /// probability of passing each criterion, and the criteria's margins as the
+    /// characteristics.
+    #[arg(long)]
+    trials: bool,
     /// Number of drawn ships.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
     samples: u32,
@@ -42,8 +52,9 @@ pub struct MonteCarloArgs {
     /// Seed of the draws.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// A characteristic to draw as a histogram (repeatable; by `run --json` name).
-    /// Default: the first two of the maneuver.
+    /// A characteristic to draw as a histogram (repeatable; by `run --json` name, with
+    /// --trials a margin's or its criterion's name). Default: the first two of the
+    /// maneuver (with --trials: the margins of advance and tactical diameter).
     #[arg(long, value_name = "NAME")]
     histogram: Vec<String>,
     /// One row per sample: its drawn coefficients and its characteristics.
@@ -110,9 +121,10 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
         );
     }
     let file = args.ship.load_file()?;
+    let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
     let setup = MonteCarloSetup {
         condition: args.condition,
-        maneuver: args.maneuver.maneuver.clone(),
+        subject,
         samples: args.samples as usize,
         spread_percent: args.spread,
         distribution: args.distribution,
@@ -122,14 +134,14 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
             .map_or_else(MonteCarloSetup::default_groups, |g| g.0),
         seed: args.seed,
     };
-    let offered = quadrant::characteristics::characteristics_of(&setup.maneuver);
+    let offered = setup.subject.characteristics();
     let histograms: Vec<Characteristic> = if args.histogram.is_empty() {
         offered.iter().take(2).copied().collect()
     } else {
         args.histogram
             .iter()
             .map(|name| {
-                quadrant::sensitivity::resolve_characteristic(&setup.maneuver, name)
+                quadrant::sensitivity::resolve_characteristic(&setup.subject, name)
                     .map_err(|e| format!("--histogram: {e}"))
             })
             .collect::<Result<_, _>>()?
@@ -149,9 +161,9 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     bar.finish_and_clear();
     let study = study.map_err(|e| match e {
         MonteCarloError::Cancelled => "interrupted: the study stopped at Ctrl-C".to_string(),
-        other => format!("{}: {other}", args.maneuver.spec),
+        other => format!("{spec}: {other}"),
     })?;
-    let context = format!("{}, {}, {}", file.name, args.condition, args.maneuver.spec);
+    let context = format!("{}, {}, {spec}", file.name, args.condition);
     if let Some(path) = &args.csv {
         let bytes = samples_csv(&study)?;
         write_atomically(path, &bytes)
@@ -188,6 +200,10 @@ fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
     let mut header = vec!["sample".to_string(), "redraws".to_string()];
     header.extend(study.coefficients.iter().map(|c| c.key.clone()));
     header.extend(study.characteristics.iter().map(|c| c.key().to_string()));
+    for criterion in &study.criteria {
+        header.push(criterion.name().to_string());
+        header.push(format!("{}_pass", criterion.name()));
+    }
     header.push("error".into());
     writer.write_record(&header).map_err(format_error)?;
     for (index, sample) in study.samples.iter().enumerate() {
@@ -196,10 +212,20 @@ fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
         match &sample.outcome {
             Ok(outcome) => {
                 row.extend(outcome.characteristics.iter().map(|v| cell(*v)));
+                for judged in &outcome.criteria {
+                    row.push(cell(judged.value));
+                    row.push(judged.pass.to_string());
+                }
                 row.push(String::new());
             }
             Err(e) => {
                 row.extend(study.characteristics.iter().map(|_| String::new()));
+                row.extend(
+                    study
+                        .criteria
+                        .iter()
+                        .flat_map(|_| [String::new(), String::new()]),
+                );
                 row.push(e.to_string());
             }
         }
@@ -225,19 +251,25 @@ fn table(study: &MonteCarlo, context: &str) -> String {
         setup.seed,
         study.redraws()
     );
+    // As wide as the longest label (a margin's or a pull-out's), at least 42.
+    let width = study
+        .characteristics
+        .iter()
+        .map(|c| c.label().chars().count())
+        .fold(42, usize::max);
     out += &format!(
-        "  {:<42} {:>11} {:>11} {:>11} {:>11} {:>11} {:>7}\n",
+        "  {:<width$} {:>11} {:>11} {:>11} {:>11} {:>11} {:>7}\n",
         "characteristic", "file values", "mean", "5 %", "50 %", "95 %", "reached"
     );
     let correlations = study.rank_correlations();
     for (k, spread) in study.spreads().iter().enumerate() {
         let c = study.characteristics[k];
         let Some(s) = spread else {
-            out += &format!("  {:<42} no sample reaches it\n", c.label());
+            out += &format!("  {:<width$} no sample reaches it\n", c.label());
             continue;
         };
         out += &format!(
-            "  {:<42} {:>11} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>7}\n",
+            "  {:<width$} {:>11} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>7}\n",
             c.label(),
             s.nominal.map_or("-".to_string(), |v| format!("{v:.4}")),
             s.mean,
@@ -261,7 +293,73 @@ fn table(study: &MonteCarlo, context: &str) -> String {
             out += &format!("      rank correlation: {}\n", named.join(", "));
         }
     }
+    out += &pass_table(&study.pass_rates());
     out
+}
+
+/// "P(pass) 0.97 (97/100)"; "-" if no sample was judged.
+fn probability_text(rate: &PassRate) -> String {
+    rate.probability().map_or("-".to_string(), |p| {
+        format!("P(pass) {p:.2} ({}/{})", rate.passed, rate.judged)
+    })
+}
+
+/// Each criterion's value (file values, mean, 5, 50, 95 %), its limit and the
+/// probability of passing it; nothing for a maneuver's study.
+fn pass_table(rates: &[PassRate]) -> String {
+    if rates.is_empty() {
+        return String::new();
+    }
+    let mut out = format!(
+        "  MSC.137 criteria over the samples\n  {:<30} {:>4} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  probability of passing\n",
+        "criterion", "unit", "file", "mean", "5 %", "50 %", "95 %", "limit"
+    );
+    for rate in rates {
+        let c = rate.criterion;
+        let file = rate
+            .nominal
+            .and_then(|n| n.value)
+            .map_or("-".to_string(), |v| format!("{v:.3}"));
+        let limit = rate
+            .nominal
+            .map_or("-".to_string(), |n| format!("{:.3}", n.limit));
+        let spread = rate.value.map_or(
+            format!("{:>9} {:>9} {:>9} {:>9}", "-", "-", "-", "-"),
+            |p| {
+                format!(
+                    "{:>9.3} {:>9.3} {:>9.3} {:>9.3}",
+                    p.mean, p.p5, p.p50, p.p95
+                )
+            },
+        );
+        out += &format!(
+            "  {:<30} {:>4} {file:>9} {spread} {limit:>9}  {}\n",
+            c.name(),
+            c.unit(),
+            probability_text(rate)
+        );
+    }
+    out
+}
+
+fn pass_json(rate: &PassRate) -> serde_json::Value {
+    let number = |v: Option<f64>| v.map_or(serde_json::Value::Null, serde_json::Value::from);
+    let c = rate.criterion;
+    serde_json::json!({
+        "name": c.name(),
+        "unit": c.unit(),
+        "nominal": number(rate.nominal.and_then(|n| n.value)),
+        "limit": number(rate.nominal.map(|n| n.limit)),
+        "nominal_pass": rate.nominal.map(|n| n.pass),
+        "reached": rate.value.map_or(0, |p| p.count),
+        "mean": number(rate.value.map(|p| p.mean)),
+        "p5": number(rate.value.map(|p| p.p5)),
+        "p50": number(rate.value.map(|p| p.p50)),
+        "p95": number(rate.value.map(|p| p.p95)),
+        "passed": rate.passed,
+        "judged": rate.judged,
+        "p_pass": number(rate.probability()),
+    })
 }
 
 fn json(study: &MonteCarlo) -> serde_json::Value {
@@ -293,7 +391,7 @@ fn json(study: &MonteCarlo) -> serde_json::Value {
             }
         })
         .collect();
-    serde_json::json!({
+    let mut value = serde_json::json!({
         "samples": study.samples.len(),
         "spread_percent": study.setup.spread_percent,
         "distribution": format!("{:?}", study.setup.distribution).to_lowercase(),
@@ -302,5 +400,15 @@ fn json(study: &MonteCarlo) -> serde_json::Value {
         "failed": study.samples.iter().filter(|s| s.outcome.is_err()).count(),
         "coefficients": study.coefficients.iter().map(|c| c.key.clone()).collect::<Vec<_>>(),
         "characteristics": characteristics,
-    })
+    });
+    let rates = study.pass_rates();
+    if !rates.is_empty()
+        && let Some(object) = value.as_object_mut()
+    {
+        object.insert(
+            "criteria".into(),
+            rates.iter().map(pass_json).collect::<Vec<_>>().into(),
+        );
+    }
+    value
 }

@@ -1,14 +1,15 @@
 //! `quadrant sensitivity`: every coefficient moved by -p % and +p %, each perturbed
 //! ship simulated, and the elasticity of the maneuver's characteristics reported: the
 //! ranking of one characteristic (a table, CSV, tornado chart), or with `--all` the
-//! matrix of every characteristic (a table, CSV, JSON, heat map). Ctrl-C stops the
-//! sweep cleanly.
+//! matrix of every characteristic (a table, CSV, JSON, heat map). With `--trials`
+//! instead of `--maneuver` the characteristics are the margins of the MSC.137
+//! criteria. Ctrl-C stops the sweep cleanly.
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
-use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
 use quadrant::atomic_write::write_atomically;
 use quadrant::sensitivity::{
     DEFAULT_PERCENT, PERCENT_RANGE, SensitivityError, SweepSetup, run_sweep, sweep,
@@ -16,6 +17,7 @@ use quadrant::sensitivity::{
 
 #[derive(Debug, clap::Args)]
 #[command(group(clap::ArgGroup::new("what").required(true).args(["characteristic", "all"])))]
+#[command(group(clap::ArgGroup::new("subject").required(true).args(["maneuver", "trials"])))]
 pub struct SensitivityArgs {
     #[command(flatten)]
     ship: ShipArgs,
@@ -25,9 +27,16 @@ pub struct SensitivityArgs {
     /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees; negative rudder is
     /// starboard).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
-    maneuver: ManeuverArg,
+    maneuver: Option<ManeuverArg>,
+    /// Sweep the MSC.137 trials instead of a maneuver (the set of `quadrant trials`
+    /// without spiral and pull-out, at the approach speed): the characteristics are
+    /// the criteria's margins, limit - value (positive passes), e.g.
+    /// tactical_diameter_over_L_margin.
+    #[arg(long)]
+    trials: bool,
     /// The characteristic to rank by, by its `run --json` name (tactical_diameter_m,
-    /// alpha_01_deg, head_reach_m, ...) or in words ("tactical diameter").
+    /// alpha_01_deg, head_reach_m, ...) or in words ("tactical diameter"); with
+    /// --trials a margin's name or its criterion's (tactical_diameter_over_L).
     #[arg(long, value_name = "NAME")]
     characteristic: Option<String>,
     /// Every characteristic of the maneuver at once: the matrix of elasticities.
@@ -85,10 +94,11 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
         );
     }
     let file = args.ship.load_file()?;
+    let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
     let setup = SweepSetup {
         percent: args.percent,
         include_dimensions: args.dimensions,
-        ..SweepSetup::new(args.condition, args.maneuver.maneuver.clone())
+        ..SweepSetup::new(args.condition, subject)
     };
     ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
         .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
@@ -97,10 +107,10 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
         bar.set_length(total as u64);
         bar.inc(1);
     };
-    let context = format!("{}, {}, {}", file.name, args.condition, args.maneuver.spec);
+    let context = format!("{}, {}, {spec}", file.name, args.condition);
     let failed = |e: SensitivityError| match e {
         SensitivityError::Cancelled => "interrupted: the sweep stopped at Ctrl-C".to_string(),
-        other => format!("{}: {other}", args.maneuver.spec),
+        other => format!("{spec}: {other}"),
     };
     match &args.characteristic {
         Some(name) if !args.all => {

@@ -1,9 +1,11 @@
 //! What `quadrant sensitivity` prints and writes: the ranking of one characteristic
 //! and the matrix of every characteristic, as tables, CSV and JSON.
 
+use quadrant::characteristics::Characteristic;
 use quadrant::sensitivity::Sweep;
 use quadrant::sensitivity::matrix::{Matrix, Unusable};
 use quadrant::sensitivity::runs::{LeftOut, LeftOutReason};
+use quadrant::trials::Criterion;
 
 /// A number for the CSV; empty where there is none.
 fn cell(value: Option<f64>) -> String {
@@ -88,9 +90,12 @@ pub fn sweep_csv(result: &Sweep) -> Result<Vec<u8>, String> {
 }
 
 /// Every swept coefficient, largest |elasticity| first, with the change of the
-/// characteristic in % at each side and the elasticity.
+/// characteristic in % at each side and the elasticity; for a criterion's margin,
+/// which may lie near 0, also the changes in its unit.
 pub fn sweep_table(result: &Sweep, context: &str) -> String {
     let p = result.percent;
+    let margin = Criterion::of_margin(result.characteristic).is_some();
+    let unit = result.characteristic.unit();
     let mut out = format!(
         "{context}: {} = {:.4} unperturbed; each coefficient moved by -{p} % and +{p} %, \
          ranked by |elasticity| E = (dy/y)/(dc/c)\n",
@@ -98,13 +103,29 @@ pub fn sweep_table(result: &Sweep, context: &str) -> String {
         result.base
     );
     out += &format!(
-        "  {:<22} {:<26} {:>12} {:>12} {:>9}\n",
+        "  {:<22} {:<26} {:>12} {:>12} {:>9}",
         "coefficient",
         "group",
         format!("at -{p} %"),
         format!("at +{p} %"),
         "E"
     );
+    if margin {
+        out += &format!(
+            " {:>14} {:>14}",
+            format!("Δ at -{p} %"),
+            format!("Δ at +{p} %")
+        );
+    }
+    out.push('\n');
+    let absolute = |side: &quadrant::sensitivity::Side| {
+        side.characteristic
+            .as_ref()
+            .ok()
+            .map_or("-".to_string(), |v| {
+                format!("{:+.4} {unit}", v - result.base)
+            })
+    };
     let change = |value: Option<f64>| value.map_or("-".to_string(), |v| format!("{v:+.3} %"));
     for row in &result.rows {
         let elasticity = row
@@ -118,6 +139,9 @@ pub fn sweep_table(result: &Sweep, context: &str) -> String {
             change(row.plus.change_percent(result.base)),
             elasticity
         );
+        if margin {
+            out += &format!(" {:>14} {:>14}", absolute(&row.minus), absolute(&row.plus));
+        }
         if let Some(error) = row.error(p) {
             out += &format!("  ({error})");
         }
@@ -159,7 +183,7 @@ pub fn matrix_table(matrix: &Matrix, context: &str) -> String {
     );
     out += &format!("  {:<22}", "coefficient");
     for c in &matrix.characteristics {
-        out += &format!(" {:>9}", short(c.symbol(), c.key()));
+        out += &format!(" {:>9}", short(*c));
     }
     out.push('\n');
     for row in &matrix.rows {
@@ -174,13 +198,7 @@ pub fn matrix_table(matrix: &Matrix, context: &str) -> String {
         .characteristics
         .iter()
         .zip(&matrix.base)
-        .map(|(c, b)| {
-            format!(
-                "{} = {} ({b:.4} unperturbed)",
-                short(c.symbol(), c.key()),
-                c.label()
-            )
-        })
+        .map(|(c, b)| format!("{} = {} ({b:.4} unperturbed)", short(*c), c.label()))
         .collect::<Vec<_>>()
         .join("; ");
     out.push('\n');
@@ -198,9 +216,20 @@ pub fn matrix_table(matrix: &Matrix, context: &str) -> String {
     out
 }
 
-/// A column head of at most 9 characters: the symbol, or the key.
-fn short(symbol: &'static str, key: &'static str) -> String {
-    let name = if symbol.is_empty() { key } else { symbol };
+/// A column head of at most 9 characters: the symbol, or the key; for a criterion's
+/// margin "m_" and the criterion in brief (the table's last line spells it out).
+fn short(c: Characteristic) -> String {
+    let name = match Criterion::of_margin(c) {
+        Some(Criterion::Advance) => "m_adv",
+        Some(Criterion::TacticalDiameter) => "m_TD",
+        Some(Criterion::InitialTurningReach) => "m_IT",
+        Some(Criterion::Zigzag10FirstOvershoot) => "m_z10_1",
+        Some(Criterion::Zigzag10SecondOvershoot) => "m_z10_2",
+        Some(Criterion::Zigzag20FirstOvershoot) => "m_z20_1",
+        Some(Criterion::StoppingTrackReach) => "m_stop",
+        None if c.symbol().is_empty() => c.key(),
+        None => c.symbol(),
+    };
     name.chars().take(9).collect()
 }
 

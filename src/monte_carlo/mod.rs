@@ -7,6 +7,9 @@
 //! - A draw that the ship file's validation rejects is drawn again, and the redraws
 //!   are counted; after [`MAX_REDRAWS`] the sample fails with the reason.
 //! - A coefficient whose value is 0 has no relative spread and stays 0.
+//! - The subject is a maneuver or the MSC.137 trials ([`StudySubject`]); with the
+//!   trials each sample's verdicts are kept too, and [`MonteCarlo::pass_rates`] gives
+//!   the probability of passing each criterion.
 //! - Sample i draws from its own ChaCha8 stream seeded by the seed and i, so the same
 //!   seed gives the same samples in any order of the parallel runs, and the output
 //!   is byte-identical.
@@ -21,14 +24,16 @@ use rand_distr::{Distribution as _, Normal, Uniform};
 use rayon::prelude::*;
 use thiserror::Error;
 
-use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
+use crate::characteristics::Characteristic;
 use crate::coefficients::{Coefficient, Group, catalogue};
 use crate::condition::Condition;
-use crate::maneuver::{Maneuver, ManeuverRun, RunSetup, simulate};
 use crate::model::ship::Ship;
 use crate::ship::file::ShipFile;
 use crate::ship::validate::validate;
 use crate::simulation::history::{Component, History};
+pub use crate::study::StudySubject;
+use crate::study::SubjectRun;
+use crate::trials::{Criterion, Verdict};
 
 /// Draws of one sample that validation may reject before the sample fails.
 pub const MAX_REDRAWS: usize = 1000;
@@ -52,7 +57,9 @@ pub enum Distribution {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MonteCarloSetup {
     pub condition: Condition,
-    pub maneuver: Maneuver,
+    /// What each drawn ship runs: a maneuver, or the trials (their criteria's margins
+    /// as characteristics, and each criterion's verdict).
+    pub subject: StudySubject,
     pub samples: usize,
     /// P: sigma or half-width in % of each value.
     pub spread_percent: f64,
@@ -113,8 +120,31 @@ pub struct Sample {
 pub struct Outcome {
     /// In the order of [`MonteCarlo::characteristics`].
     pub characteristics: Vec<Option<f64>>,
-    /// (x0, y0) at the times of [`MonteCarlo::times`], while the run lasts.
+    /// (x0, y0) at the times of [`MonteCarlo::times`], while the run lasts; empty for
+    /// the trials.
     pub track: Vec<[f64; 2]>,
+    /// The verdicts, in the order of [`MonteCarlo::criteria`] (the trials only).
+    pub criteria: Vec<Judged>,
+}
+
+/// One criterion judged on one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Judged {
+    /// The worst side's value in the criterion's unit; None if a run never reached it.
+    pub value: Option<f64>,
+    /// The limit at this sample's L/V.
+    pub limit: f64,
+    pub pass: bool,
+}
+
+impl From<&Verdict> for Judged {
+    fn from(verdict: &Verdict) -> Self {
+        Self {
+            value: verdict.value,
+            limit: verdict.limit,
+            pass: verdict.pass,
+        }
+    }
 }
 
 /// A drawn coefficient: its key, symbol, group and file value.
@@ -133,10 +163,13 @@ pub struct MonteCarlo {
     pub setup: MonteCarloSetup,
     pub coefficients: Vec<Drawn>,
     pub characteristics: Vec<Characteristic>,
+    /// The criteria judged on each sample: MSC.137's for the trials, none for a
+    /// maneuver.
+    pub criteria: Vec<Criterion>,
     /// The run with the file's values.
     pub nominal: Outcome,
     /// The times of the tracks: every [`TRACK_INTERVAL_S`] over the nominal run, up to
-    /// its first full turn.
+    /// its first full turn; empty for the trials, which have no one track.
     pub times: Vec<f64>,
     pub samples: Vec<Sample>,
 }
@@ -161,21 +194,40 @@ fn track(history: &History, times: &[f64]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn run(file: &ShipFile, setup: &MonteCarloSetup) -> Result<ManeuverRun, String> {
+fn run(file: &ShipFile, setup: &MonteCarloSetup) -> Result<SubjectRun, String> {
     let ship = Ship::from_file(file);
-    let run_setup = RunSetup::new(&ship, setup.condition, setup.maneuver.clone());
-    simulate(&ship, &run_setup).map_err(|e| e.to_string())
+    setup
+        .subject
+        .run(&ship, setup.condition)
+        .map_err(|e| e.to_string())
 }
 
-fn outcome(run: &ManeuverRun, offered: &[Characteristic], times: &[f64]) -> Outcome {
-    let values = Characteristics::of(run);
+fn outcome(run: SubjectRun, times: &[f64]) -> Outcome {
     Outcome {
-        characteristics: offered
-            .iter()
-            .map(|c| values.get(*c).filter(|v| v.is_finite()))
-            .collect(),
-        track: track(&run.history, times),
+        track: run
+            .run
+            .as_ref()
+            .map_or_else(Vec::new, |r| track(&r.history, times)),
+        criteria: run.verdicts.iter().map(Judged::from).collect(),
+        characteristics: run.values,
     }
+}
+
+/// The times of the envelope: every [`TRACK_INTERVAL_S`] of the nominal run. A
+/// turn's samples drift apart in phase circle by circle, and positions at one time
+/// then scatter round the whole circle: the envelope stops after one full turn.
+fn track_times(history: &History) -> Vec<f64> {
+    let end_s = history.duration_s();
+    let heading_0 = history.value_at(Component::Psi, 0.0).unwrap_or(0.0);
+    (0..)
+        .map(|k| f64::from(k) * TRACK_INTERVAL_S)
+        .take_while(|t| {
+            *t <= end_s
+                && history
+                    .value_at(Component::Psi, *t)
+                    .is_some_and(|psi| (psi - heading_0).abs() <= std::f64::consts::TAU)
+        })
+        .collect()
 }
 
 /// The seed of sample `index`: SplitMix64 of the study's seed and the index, so that
@@ -237,24 +289,13 @@ pub fn monte_carlo(
     if chosen.is_empty() {
         return Err(MonteCarloError::NoGroups);
     }
-    let offered = characteristics_of(&setup.maneuver);
+    let offered = setup.subject.characteristics();
     let nominal_run = run(file, setup).map_err(MonteCarloError::NominalRun)?;
-    let history = &nominal_run.history;
-    let end_s = history.duration_s();
-    // A turn's samples drift apart in phase circle by circle, and positions at one
-    // time then scatter round the whole circle: the envelope stops after one full turn
-    // of the nominal run.
-    let heading_0 = history.value_at(Component::Psi, 0.0).unwrap_or(0.0);
-    let times: Vec<f64> = (0..)
-        .map(|k| f64::from(k) * TRACK_INTERVAL_S)
-        .take_while(|t| {
-            *t <= end_s
-                && history
-                    .value_at(Component::Psi, *t)
-                    .is_some_and(|psi| (psi - heading_0).abs() <= std::f64::consts::TAU)
-        })
-        .collect();
-    let nominal = outcome(&nominal_run, &offered, &times);
+    let times = nominal_run
+        .run
+        .as_ref()
+        .map_or_else(Vec::new, |r| track_times(&r.history));
+    let nominal = outcome(nominal_run, &times);
     let total = setup.samples + 1;
     progress(1, total);
     let done = AtomicUsize::new(1);
@@ -275,7 +316,7 @@ pub fn monte_carlo(
                 match validate(&drawn) {
                     Ok(()) => {
                         let outcome = run(&drawn, setup)
-                            .map(|r| outcome(&r, &offered, &times))
+                            .map(|r| outcome(r, &times))
                             .map_err(SampleFailure::Run);
                         break Sample {
                             values,
@@ -314,6 +355,7 @@ pub fn monte_carlo(
             })
             .collect(),
         characteristics: offered,
+        criteria: setup.subject.criteria(),
         nominal,
         times,
         samples: samples.into_iter().flatten().collect(),
@@ -341,7 +383,9 @@ mod tests {
         let k_lr: Vec<&Coefficient> = all.iter().filter(|c| c.key == "rudder.k_LR").collect();
         let setup = MonteCarloSetup {
             condition: Condition::Csrs,
-            maneuver: Maneuver::parse("turning:-35").unwrap_or_else(|e| panic!("{e}")),
+            subject: crate::maneuver::Maneuver::parse("turning:-35")
+                .unwrap_or_else(|e| panic!("{e}"))
+                .into(),
             samples: 1,
             spread_percent: 10.0,
             distribution: Distribution::Uniform,

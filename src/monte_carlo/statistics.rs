@@ -1,9 +1,11 @@
 //! What a Monte Carlo study says: the mean and the 5, 50 and 95 % percentiles of every
 //! characteristic, the rank correlation of each drawn coefficient with each
-//! characteristic, and the envelope of the tracks.
+//! characteristic, the envelope of the tracks, and for the trials the probability of
+//! passing each criterion.
 
-use super::MonteCarlo;
+use super::{Judged, MonteCarlo};
 use crate::characteristics::Characteristic;
+use crate::trials::Criterion;
 
 /// The percentile `p` (0..=100) of sorted `values`, linear between the closest ranks
 /// (the definition of Hyndman and Fan's type 7, that of most spreadsheets).
@@ -70,6 +72,54 @@ pub struct Spread {
     pub p95: f64,
 }
 
+/// The mean and the 5, 50 and 95 % percentiles of some values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Percentiles {
+    pub count: usize,
+    pub mean: f64,
+    pub p5: f64,
+    pub p50: f64,
+    pub p95: f64,
+}
+
+impl Percentiles {
+    /// None for no values.
+    pub fn of(mut values: Vec<f64>) -> Option<Self> {
+        values.sort_by(f64::total_cmp);
+        let count = values.len();
+        Some(Self {
+            count,
+            mean: (count > 0).then(|| values.iter().sum::<f64>() / count as f64)?,
+            p5: percentile(&values, 5.0)?,
+            p50: percentile(&values, 50.0)?,
+            p95: percentile(&values, 95.0)?,
+        })
+    }
+}
+
+/// How often one MSC.137 criterion held over the samples of a trials study.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassRate {
+    pub criterion: Criterion,
+    /// The verdict with the file's values.
+    pub nominal: Option<Judged>,
+    /// The criterion's value over the samples that reach it, in its unit.
+    pub value: Option<Percentiles>,
+    /// Samples whose trials ran and on which it held.
+    pub passed: usize,
+    /// Samples whose trials ran (a failed sample has no verdict and is not counted; a
+    /// sample that ran but never reached the value counts as failing, as in
+    /// [`crate::trials::Verdict::judge`]).
+    pub judged: usize,
+}
+
+impl PassRate {
+    /// passed / judged; None if no sample was judged.
+    pub fn probability(&self) -> Option<f64> {
+        (self.judged > 0).then(|| self.passed as f64 / self.judged as f64)
+    }
+}
+
 /// The band of the tracks: at each time, the median position and the 5 % and 95 %
 /// positions across the median track (offsets along its normal, to starboard of its
 /// direction positive).
@@ -102,18 +152,44 @@ impl MonteCarlo {
     pub fn spreads(&self) -> Vec<Option<Spread>> {
         (0..self.characteristics.len())
             .map(|index| {
-                let mut values = self.values_of(index);
-                values.sort_by(f64::total_cmp);
-                let count = values.len();
+                let p = Percentiles::of(self.values_of(index))?;
                 Some(Spread {
                     characteristic: self.characteristics[index],
                     nominal: self.nominal.characteristics.get(index).copied().flatten(),
-                    count,
-                    mean: (count > 0).then(|| values.iter().sum::<f64>() / count as f64)?,
-                    p5: percentile(&values, 5.0)?,
-                    p50: percentile(&values, 50.0)?,
-                    p95: percentile(&values, 95.0)?,
+                    count: p.count,
+                    mean: p.mean,
+                    p5: p.p5,
+                    p50: p.p50,
+                    p95: p.p95,
                 })
+            })
+            .collect()
+    }
+
+    /// The verdicts on criterion `index` of [`MonteCarlo::criteria`] over the samples
+    /// whose trials ran.
+    pub fn judged(&self, index: usize) -> Vec<Judged> {
+        self.samples
+            .iter()
+            .filter_map(|s| s.outcome.as_ref().ok()?.criteria.get(index).copied())
+            .collect()
+    }
+
+    /// For each of [`MonteCarlo::criteria`], the spread of its value and the fraction
+    /// of samples that pass it; empty for a maneuver's study.
+    pub fn pass_rates(&self) -> Vec<PassRate> {
+        self.criteria
+            .iter()
+            .enumerate()
+            .map(|(index, &criterion)| {
+                let judged = self.judged(index);
+                PassRate {
+                    criterion,
+                    nominal: self.nominal.criteria.get(index).copied(),
+                    value: Percentiles::of(judged.iter().filter_map(|j| j.value).collect()),
+                    passed: judged.iter().filter(|j| j.pass).count(),
+                    judged: judged.len(),
+                }
             })
             .collect()
     }

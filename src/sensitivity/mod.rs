@@ -3,6 +3,11 @@
 //! maneuver's characteristics reported as an elasticity, the normalised sensitivity
 //! (dy / y) / (dc / c) from the central difference of the two runs.
 //!
+//! - **Subject.** What each ship runs is a [`StudySubject`]: a maneuver, or the
+//!   MSC.137 trials, whose characteristics are the criteria's margins (limit - value,
+//!   positive passes). A margin near 0 has a large elasticity for a small change, so
+//!   the absolute values at each side ([`Side::characteristic`]) are kept beside it.
+//!
 //! - **One sweep, every characteristic.** The 2N + 1 runs of a sweep ([`runs`]) give
 //!   all of the maneuver's characteristics at once: the [`matrix`] of elasticities,
 //!   or the ranking of one characteristic ([`sweep`]).
@@ -21,10 +26,10 @@ pub mod runs;
 
 use thiserror::Error;
 
-use crate::characteristics::{Characteristic, characteristics_of};
+use crate::characteristics::Characteristic;
 use crate::coefficients::Group;
 use crate::condition::Condition;
-use crate::maneuver::Maneuver;
+pub use crate::study::StudySubject;
 
 pub use runs::{RunFailure, SweepRuns, run_sweep};
 
@@ -37,14 +42,14 @@ pub const DEFAULT_PERCENT: f64 = 10.0;
 /// Why a sweep could not start, could not run its base case, or stopped.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SensitivityError {
-    #[error("unknown characteristic `{name}` for {maneuver}; valid: {valid}")]
+    #[error("unknown characteristic `{name}` for {subject}; valid: {valid}")]
     UnknownCharacteristic {
         name: String,
-        maneuver: &'static str,
+        subject: &'static str,
         valid: String,
     },
     #[error(
-        "a schedule of orders has no characteristics to sweep; use a zigzag, turning circle or crashback"
+        "a schedule of orders has no characteristics to sweep; use a zigzag, turning circle, crashback or the trials"
     )]
     NoCharacteristics,
     #[error("the perturbation must be a percentage above 0 and below 100, not {0}")]
@@ -65,7 +70,8 @@ pub enum SensitivityError {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepSetup {
     pub condition: Condition,
-    pub maneuver: Maneuver,
+    /// What each ship runs: a maneuver, or the trials (their criteria's margins).
+    pub subject: StudySubject,
     /// p: each coefficient is moved to value (1 - p/100) and value (1 + p/100).
     pub percent: f64,
     /// Whether the main dimensions ([`Group::Dimensions`]) are swept too.
@@ -74,10 +80,11 @@ pub struct SweepSetup {
 
 impl SweepSetup {
     /// The tanker-independent default: +-10 %, hydrodynamic coefficients only.
-    pub fn new(condition: Condition, maneuver: Maneuver) -> Self {
+    /// `subject` is a [`StudySubject`] or a [`crate::maneuver::Maneuver`].
+    pub fn new(condition: Condition, subject: impl Into<StudySubject>) -> Self {
         Self {
             condition,
-            maneuver,
+            subject: subject.into(),
             percent: DEFAULT_PERCENT,
             include_dimensions: false,
         }
@@ -89,21 +96,29 @@ impl SweepSetup {
     }
 }
 
-/// The characteristic `name` stands for among `maneuver`'s: a key (any case), or the
-/// leading words of exactly one title with its symbol and unit ("tactical diameter",
-/// "first overshoot"; `_` and `-` read as spaces).
+/// The characteristic `name` stands for among `subject`'s: a key (any case), or the
+/// leading words of exactly one title with its symbol and unit, in any case
+/// ("tactical diameter", "first overshoot", "MSC.137 margin: crash stop"; `_` and `-`
+/// read as spaces); for the trials also a criterion's
+/// name as `trials --json` prints it (`tactical_diameter_over_L`), for its margin.
 pub fn resolve_characteristic(
-    maneuver: &Maneuver,
+    subject: &StudySubject,
     name: &str,
 ) -> Result<Characteristic, SensitivityError> {
-    let offered = characteristics_of(maneuver);
+    let offered = subject.characteristics();
     if offered.is_empty() {
         return Err(SensitivityError::NoCharacteristics);
     }
     let wanted = name.trim();
+    let by_key = |c: &&Characteristic| c.key().eq_ignore_ascii_case(wanted);
+    let by_criterion = |c: &&Characteristic| {
+        crate::trials::Criterion::of_margin(**c)
+            .is_some_and(|criterion| criterion.name().eq_ignore_ascii_case(wanted))
+    };
     if let Some(exact) = offered
         .iter()
-        .find(|c| c.key().eq_ignore_ascii_case(wanted))
+        .find(by_key)
+        .or_else(|| offered.iter().find(by_criterion))
     {
         return Ok(*exact);
     }
@@ -113,34 +128,22 @@ pub fn resolve_characteristic(
         .copied()
         .filter(|c| {
             c.label()
+                .to_lowercase()
                 .strip_prefix(words.as_str())
-                .is_some_and(|rest| rest.starts_with(' '))
+                .is_some_and(|rest| rest.starts_with([' ', ',']))
         })
         .collect();
     match by_title.as_slice() {
         [one] if !words.is_empty() => Ok(*one),
         _ => Err(SensitivityError::UnknownCharacteristic {
             name: wanted.to_string(),
-            maneuver: maneuver_kind(maneuver),
+            subject: subject.kind(),
             valid: offered
                 .iter()
                 .map(|c| c.key())
                 .collect::<Vec<_>>()
                 .join(", "),
         }),
-    }
-}
-
-fn maneuver_kind(maneuver: &Maneuver) -> &'static str {
-    match maneuver {
-        Maneuver::Zigzag(_) => "a zigzag",
-        Maneuver::Turning(_) => "a turning circle",
-        Maneuver::Crashback(_) => "a crashback",
-        Maneuver::InitialTurning(_) => "an initial turning test",
-        Maneuver::Spiral(_) => "a direct spiral",
-        Maneuver::ReverseSpiral(_) => "a reverse spiral",
-        Maneuver::Pullout(_) => "a pull-out",
-        Maneuver::Orders(_) => "a schedule of orders",
     }
 }
 
@@ -248,7 +251,7 @@ pub fn sweep(
     progress: &(dyn Fn(usize, usize) + Sync),
     cancel: &std::sync::atomic::AtomicBool,
 ) -> Result<Sweep, SensitivityError> {
-    let characteristic = resolve_characteristic(&setup.maneuver, name)?;
+    let characteristic = resolve_characteristic(&setup.subject, name)?;
     let runs = runs::run_sweep_for(file, setup, Some(characteristic), progress, cancel)?;
     runs.ranking(characteristic)
 }

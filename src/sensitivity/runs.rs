@@ -9,9 +9,8 @@ use thiserror::Error;
 use super::{
     PERCENT_RANGE, SensitivityError, SensitivityRow, Side, Sweep, SweepSetup, perturbed_values,
 };
-use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
+use crate::characteristics::Characteristic;
 use crate::coefficients::{Group, catalogue};
-use crate::maneuver::{RunSetup, simulate};
 use crate::model::ship::Ship;
 use crate::ship::file::ShipFile;
 use crate::ship::validate::validate;
@@ -90,7 +89,7 @@ pub struct SweepRuns {
     pub ship_name: String,
     pub condition: crate::condition::Condition,
     pub percent: f64,
-    /// The maneuver's characteristics, in catalogue order.
+    /// The subject's characteristics, in catalogue order.
     pub characteristics: Vec<Characteristic>,
     /// Their unperturbed values (None where the base run does not reach one).
     pub base: Vec<Option<f64>>,
@@ -99,12 +98,8 @@ pub struct SweepRuns {
     pub left_out: Vec<LeftOut>,
 }
 
-/// Simulates `file` and reads every characteristic of `setup`'s maneuver.
-fn characteristics(
-    file: &ShipFile,
-    setup: &SweepSetup,
-    offered: &[Characteristic],
-) -> Result<Vec<Option<f64>>, RunFailure> {
+/// Runs `setup`'s subject on `file` and reads every characteristic.
+fn characteristics(file: &ShipFile, setup: &SweepSetup) -> Result<Vec<Option<f64>>, RunFailure> {
     validate(file).map_err(|violations| {
         RunFailure::InvalidShip(
             violations
@@ -114,13 +109,11 @@ fn characteristics(
         )
     })?;
     let ship = Ship::from_file(file);
-    let run_setup = RunSetup::new(&ship, setup.condition, setup.maneuver.clone());
-    let run = simulate(&ship, &run_setup).map_err(|e| RunFailure::Run(e.to_string()))?;
-    let values = Characteristics::of(&run);
-    Ok(offered
-        .iter()
-        .map(|c| values.get(*c).filter(|v| v.is_finite()))
-        .collect())
+    setup
+        .subject
+        .run(&ship, setup.condition)
+        .map(|run| run.values)
+        .map_err(|e| RunFailure::Run(e.to_string()))
 }
 
 /// Runs the base case, then two perturbed runs per swept coefficient on rayon's pool.
@@ -149,7 +142,7 @@ pub(super) fn run_sweep_for(
     if !(percent > PERCENT_RANGE.0 && percent < PERCENT_RANGE.1) {
         return Err(SensitivityError::InvalidPercent(percent));
     }
-    let offered = characteristics_of(&setup.maneuver);
+    let offered = setup.subject.characteristics();
     if offered.is_empty() {
         return Err(SensitivityError::NoCharacteristics);
     }
@@ -173,7 +166,7 @@ pub(super) fn run_sweep_for(
         })
         .collect();
     let total = 1 + 2 * swept.len();
-    let base = characteristics(file, setup, &offered).map_err(|e| match e {
+    let base = characteristics(file, setup).map_err(|e| match e {
         RunFailure::InvalidShip(v) => SensitivityError::InvalidShip(v),
         other => SensitivityError::BaseRun(other.to_string()),
     })?;
@@ -199,7 +192,7 @@ pub(super) fn run_sweep_for(
             } else {
                 let mut perturbed = file.clone();
                 coefficient.set(&mut perturbed, value);
-                characteristics(&perturbed, setup, &offered)
+                characteristics(&perturbed, setup)
             };
             progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
             Perturbed {

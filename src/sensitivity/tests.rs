@@ -1,6 +1,8 @@
 use std::sync::atomic::AtomicBool;
 
 use super::*;
+use crate::characteristics::characteristics_of;
+use crate::maneuver::Maneuver;
 use crate::ship::file::ShipFile;
 
 fn tanker() -> ShipFile {
@@ -35,9 +37,36 @@ fn characteristics_resolve_by_column_name_or_title_words() {
         (&crashback, "stop time", "stop_time_s"),
     ];
     for (m, name, expected) in cases {
-        let resolved = resolve_characteristic(m, name).map(Characteristic::key);
+        let resolved =
+            resolve_characteristic(&StudySubject::from(m.clone()), name).map(Characteristic::key);
         assert_eq!(resolved, Ok(expected), "{name}");
     }
+    // The trials: a margin by its key, by its criterion's name, or in words.
+    for (name, expected) in [
+        (
+            "tactical_diameter_over_L_margin",
+            "tactical_diameter_over_L_margin",
+        ),
+        (
+            "tactical_diameter_over_L",
+            "tactical_diameter_over_L_margin",
+        ),
+        (
+            "zigzag10_first_overshoot_deg",
+            "zigzag10_first_overshoot_deg_margin",
+        ),
+        (
+            "MSC.137 margin: crash stop",
+            "stopping_track_reach_over_L_margin",
+        ),
+    ] {
+        let resolved = resolve_characteristic(&StudySubject::Trials, name).map(Characteristic::key);
+        assert_eq!(resolved, Ok(expected), "{name}");
+    }
+    let Err(error) = resolve_characteristic(&StudySubject::Trials, "tactical_diameter_m") else {
+        panic!("a maneuver's characteristic resolved for the trials");
+    };
+    assert!(error.to_string().contains("the MSC.137 trials"), "{error}");
 }
 
 #[test]
@@ -45,7 +74,7 @@ fn unknown_or_ambiguous_characteristics_list_the_valid_ones() {
     let turning = maneuver("turning:-35");
     // "steady" begins four titles; "first overshoot" is a zigzag's.
     for name in ["steady", "first overshoot", "", "diameter"] {
-        let Err(error) = resolve_characteristic(&turning, name) else {
+        let Err(error) = resolve_characteristic(&StudySubject::from(turning.clone()), name) else {
             panic!("{name} resolved");
         };
         let message = error.to_string();

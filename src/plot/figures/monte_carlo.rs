@@ -122,9 +122,12 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
 }
 
 /// The envelope beside the histograms of `characteristics`; `context` names the ship,
-/// condition and maneuver.
+/// condition and maneuver. A study of the trials has no one track: histograms only.
 pub fn figure(study: &MonteCarlo, characteristics: &[Characteristic], context: &str) -> Figure {
-    let mut panels = vec![envelope_panel(study)];
+    let mut panels = Vec::new();
+    if !study.times.is_empty() {
+        panels.push(envelope_panel(study));
+    }
     panels.extend(
         characteristics
             .iter()
