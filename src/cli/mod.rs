@@ -48,10 +48,12 @@ enum Command {
     /// Simulate one maneuver and print its characteristics.
     Run(run::RunArgs),
     /// Perturb every coefficient by -p % and +p % and rank their effect on one
-    /// characteristic of a maneuver (CSV and a tornado chart), or on all of them.
+    /// characteristic of a maneuver, or one margin of the MSC.137 criteria (CSV and a
+    /// tornado chart), or on all of them.
     Sensitivity(sensitivity::SensitivityArgs),
     /// Draw every coefficient of the chosen groups around its value, simulate each
-    /// draw, and report the spread of the characteristics and the track.
+    /// draw, and report the spread of the characteristics and the track, or with
+    /// --trials the probability of passing each MSC.137 criterion.
     Montecarlo(monte_carlo::MonteCarloArgs),
     /// Run the IMO MSC.137 standard trials, the spiral and the pull-out, and give the
     /// verdict on each criterion.
