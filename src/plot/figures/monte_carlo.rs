@@ -1,7 +1,7 @@
 //! The figure of a Monte Carlo study ([`crate::monte_carlo`]): the envelope of the
 //! tracks (the 5-95 % band across the median track, the median and the nominal
 //! track) and a histogram of each chosen characteristic with its nominal value and
-//! its 5 and 95 % percentiles.
+//! its 5 and 95 % percentiles (and, for a criterion's margin, the limit at 0).
 
 use crate::characteristics::Characteristic;
 use crate::monte_carlo::MonteCarlo;
@@ -117,6 +117,16 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
             panel.series.push(line);
         }
     }
+    // A criterion's margin: the limit, where the margin is 0, in the report's red.
+    if crate::trials::Criterion::of_margin(characteristic).is_some() {
+        let mut line = style::vertical_line(0.0, 0.0, 1.05 * top);
+        line.label = "limit (margin 0)".into();
+        line.style = LineStyle {
+            width: style::RUN_WIDTH,
+            ..LineStyle::solid(super::trials_report::FAIL_COLOR)
+        };
+        panel.series.push(line);
+    }
     panel.legend = LegendPosition::TopRight;
     Some(panel)
 }
@@ -152,4 +162,48 @@ pub fn figure(study: &MonteCarlo, characteristics: &[Characteristic], context: &
         columns,
         panels,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::AtomicBool;
+
+    use super::*;
+    use crate::condition::Condition;
+    use crate::monte_carlo::{Distribution, MonteCarloSetup, StudySubject, monte_carlo};
+
+    #[test]
+    fn a_trials_study_draws_histograms_with_the_limit_and_no_envelope() {
+        let file = match crate::ship::io::bundled_tanker() {
+            Ok(f) => f,
+            Err(e) => panic!("{e}"),
+        };
+        let setup = MonteCarloSetup {
+            condition: Condition::Csrs,
+            subject: StudySubject::Trials,
+            samples: 2,
+            spread_percent: 0.0,
+            distribution: Distribution::Normal,
+            groups: MonteCarloSetup::default_groups(),
+            seed: 1,
+        };
+        let study = match monte_carlo(&file, &setup, &|_, _| {}, &AtomicBool::new(false)) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        let shown = [
+            Characteristic::TacticalDiameterMargin,
+            Characteristic::StoppingTrackReachMargin,
+        ];
+        let figure = figure(&study, &shown, "tanker");
+        assert_eq!(figure.panels.len(), 2);
+        for panel in &figure.panels {
+            let limit = panel
+                .series
+                .iter()
+                .find(|s| s.label == "limit (margin 0)")
+                .map(|s| s.points.iter().map(|p| p[0]).collect::<Vec<_>>());
+            assert_eq!(limit, Some(vec![0.0, 0.0]), "{}", panel.title);
+        }
+    }
 }
