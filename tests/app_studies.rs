@@ -182,3 +182,61 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
     assert_eq!(view.problem.as_deref(), Some("the study was cancelled"));
     assert_eq!(view.study.as_ref().unwrap().samples.len(), 20);
 }
+
+#[test]
+fn the_study_views_take_the_trials_margins_and_show_the_probability_of_passing() {
+    // Monte Carlo of the trials: the table gives each criterion's P(pass) as the core
+    // counts it for the same seed.
+    let mut harness = harness("turning:-35", View::MonteCarlo);
+    harness.get_by_label("MSC.137 trials").click();
+    harness.run_steps(1);
+    harness.state_mut().monte_carlo_mut().samples = 6;
+    harness.state_mut().monte_carlo_mut().seed = 3;
+    harness.get_by_label("Run study").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_study();
+    harness.run_steps(3);
+    let app = harness.state();
+    let setup = app.monte_carlo().setup(&app.session).unwrap();
+    assert_eq!(setup.subject, quadrant::study::StudySubject::Trials);
+    let mut file = app.session.edited.clone();
+    file.approach_speed_kn = app.session.speed_kn;
+    let core = monte_carlo(&file, &setup, &|_, _| {}, &AtomicBool::new(false)).unwrap();
+    let rates = core.pass_rates();
+    assert_eq!(rates.len(), 7);
+    harness.get_by_label("P(pass)");
+    for rate in &rates {
+        let text = format!(
+            "{:.2} ({}/{})",
+            rate.probability().unwrap(),
+            rate.passed,
+            rate.judged
+        );
+        assert!(
+            harness.query_all_by_label(&text).count() >= 1,
+            "{text} not in the table"
+        );
+    }
+    harness.get_by_label(&Characteristic::TRIALS_MARGINS[1].label());
+
+    // The sensitivity of the trials: every column of the heat map is a margin.
+    harness.state_mut().view = View::Sensitivity;
+    harness.run_steps(2);
+    harness.get_by_label("MSC.137 trials").click();
+    harness.state_mut().sensitivity_mut().percent = 10.0;
+    harness.run_steps(1);
+    harness.get_by_label("Run sweep").click();
+    harness.run_steps(2);
+    harness.state_mut().wait_for_sweep();
+    harness.run_steps(3);
+    let matrix = harness.state().sensitivity().matrix.clone().unwrap();
+    assert_eq!(
+        matrix.characteristics,
+        Characteristic::TRIALS_MARGINS.to_vec()
+    );
+    // A stronger rudder tightens the turn: the tactical diameter's margin grows.
+    let e = matrix
+        .get("rudder.k_LR", Characteristic::TRIALS_MARGINS[1])
+        .unwrap();
+    assert!(e > 0.5, "E = {e}");
+}

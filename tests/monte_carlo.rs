@@ -236,7 +236,7 @@ fn cancel_stops_a_study_between_samples() {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let setup = MonteCarloSetup {
         condition: Condition::Csrs,
-        maneuver: Maneuver::parse("turning:-35").unwrap(),
+        subject: Maneuver::parse("turning:-35").unwrap().into(),
         samples: 2000,
         spread_percent: 5.0,
         distribution: Distribution::Normal,

@@ -10,6 +10,7 @@ pub mod monte_carlo;
 pub mod playback;
 mod runs_view;
 pub mod sensitivity;
+mod study_subject;
 mod trials;
 
 use std::sync::Arc;

@@ -11,6 +11,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
+use super::study_subject::{session_subject, study_context, subject_switch};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
@@ -24,6 +25,7 @@ use crate::monte_carlo::{
 };
 use crate::plot::figure::Figure;
 use crate::plot::figures::monte_carlo as figure;
+use crate::trials::Criterion;
 
 /// The longest a test or screenshot waits for a study.
 const WAIT: Duration = Duration::from_secs(600);
@@ -40,6 +42,9 @@ pub struct MonteCarloView {
     /// The groups whose coefficients are drawn.
     pub groups: Vec<Group>,
     pub seed: u64,
+    /// Study the MSC.137 trials (their margins and the probability of passing each
+    /// criterion) instead of the maneuver.
+    pub trials: bool,
     worker: Background<(), StudyResult>,
     pub study: Option<Arc<MonteCarlo>>,
     spreads: Vec<Option<Spread>>,
@@ -67,6 +72,7 @@ impl Default for MonteCarloView {
             distribution: Distribution::Normal,
             groups: MonteCarloSetup::default_groups(),
             seed: 1,
+            trials: false,
             worker: Background::default(),
             study: None,
             spreads: Vec::new(),
@@ -109,12 +115,12 @@ impl MonteCarloView {
         self.worker.is_running(())
     }
 
-    /// The study's setup from the controls and the session's condition and maneuver.
+    /// The study's setup from the controls and the session's condition and maneuver
+    /// (or the trials).
     pub fn setup(&self, session: &Session) -> Result<MonteCarloSetup, String> {
-        let maneuver = session.editor.maneuver().map_err(|e| e.to_string())?;
         Ok(MonteCarloSetup {
             condition: session.condition,
-            maneuver,
+            subject: session_subject(session, self.trials)?,
             samples: self.samples,
             spread_percent: self.spread_percent,
             distribution: self.distribution,
@@ -143,12 +149,7 @@ impl MonteCarloView {
             monte_carlo(&file, &setup, &report, job.cancel_flag())
         });
         self.edited = session.is_modified();
-        self.context = format!(
-            "{}, {}, {}",
-            session.file.name,
-            session.condition.name(),
-            session.editor.label()
-        );
+        self.context = study_context(session, self.trials);
         self.caption = edited_caption(session);
         self.problem = None;
     }
@@ -233,6 +234,7 @@ impl MonteCarloView {
 
     fn controls(&mut self, ui: &mut egui::Ui, session: &Session) {
         ui.horizontal_wrapped(|ui| {
+            subject_switch(ui, &mut self.trials);
             let label = ui.label("Samples");
             ui.add(egui::DragValue::new(&mut self.samples).range(1..=MAX_SAMPLES))
                 .labelled_by(label.id);
@@ -317,9 +319,12 @@ impl MonteCarloView {
             return;
         };
         let mut toggled = None;
+        // The trials' criteria: the probability of passing beside each margin.
+        let rates = study.pass_rates();
+        let judged = !rates.is_empty();
         egui::Grid::new("monte carlo percentiles")
             .striped(true)
-            .num_columns(9)
+            .num_columns(9 + usize::from(judged))
             .show(ui, |ui| {
                 for head in [
                     "characteristic",
@@ -330,10 +335,15 @@ impl MonteCarloView {
                     "95 %",
                     "samples",
                     "largest rank correlation",
-                    "histogram",
                 ] {
                     ui.strong(head);
                 }
+                if judged {
+                    ui.strong("P(pass)").on_hover_text(
+                        "the fraction of the samples whose trials ran on which the criterion holds",
+                    );
+                }
+                ui.strong("histogram");
                 ui.end_row();
                 for (index, characteristic) in study.characteristics.iter().enumerate() {
                     ui.label(characteristic.label());
@@ -357,6 +367,14 @@ impl MonteCarloView {
                         Some((symbol, rho)) => ui.label(format!("{symbol}  {rho:+.2}")),
                         None => ui.label("-"),
                     };
+                    if judged {
+                        let rate = Criterion::of_margin(*characteristic)
+                            .and_then(|c| rates.iter().find(|r| r.criterion == c));
+                        match rate.and_then(|r| Some((r, r.probability()?))) {
+                            Some((r, p)) => ui.label(pass_text(p, r.passed, r.judged)),
+                            None => ui.label("-"),
+                        };
+                    }
                     let mut on = self.histograms.contains(characteristic);
                     let name = format!("histogram of {}", characteristic.title());
                     let response = ui.checkbox(&mut on, "").on_hover_text(name);
@@ -397,6 +415,19 @@ impl MonteCarloView {
         });
         egui::ScrollArea::vertical().show(ui, |ui| self.table(ui));
     }
+}
+
+/// The probability of passing as the table writes it: "0.92 (34/37)", coloured by
+/// the verdict of most samples.
+fn pass_text(probability: f64, passed: usize, judged: usize) -> egui::RichText {
+    let color = if passed == judged {
+        egui::Color32::from_rgb(60, 170, 80)
+    } else if 2 * passed >= judged {
+        egui::Color32::from_rgb(220, 160, 40)
+    } else {
+        egui::Color32::from_rgb(220, 60, 60)
+    };
+    egui::RichText::new(format!("{probability:.2} ({passed}/{judged})")).color(color)
 }
 
 /// For each characteristic, the drawn coefficient whose rank correlation with it is

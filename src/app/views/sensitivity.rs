@@ -12,11 +12,12 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
+use super::study_subject::{session_subject, study_context, subject_switch};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
 use crate::app::session::Session;
-use crate::characteristics::{Characteristic, characteristics_of};
+use crate::characteristics::Characteristic;
 use crate::maneuver::Maneuver;
 use crate::plot::color::Color;
 use crate::plot::figure::{Figure, LineStyle};
@@ -27,6 +28,8 @@ use crate::sensitivity::runs::{LeftOut, LeftOutReason};
 use crate::sensitivity::{
     DEFAULT_PERCENT, SensitivityError, Sweep, SweepRuns, SweepSetup, run_sweep,
 };
+use crate::study::StudySubject;
+use crate::trials::Criterion;
 
 /// The longest a test or screenshot waits for a sweep.
 const WAIT: Duration = Duration::from_secs(600);
@@ -48,6 +51,8 @@ pub struct SensitivityView {
     /// Whether the main dimensions are swept too (off: they change the ship, not its
     /// hydrodynamics).
     pub include_dimensions: bool,
+    /// Sweep the MSC.137 trials' margins instead of the maneuver's characteristics.
+    pub trials: bool,
     pub chart: Chart,
     worker: Background<(), SweepResult>,
     /// The runs of the last finished sweep, their matrix, and their ranking of the
@@ -75,6 +80,7 @@ impl Default for SensitivityView {
             characteristic: None,
             percent: DEFAULT_PERCENT,
             include_dimensions: false,
+            trials: false,
             chart: Chart::HeatMap,
             worker: Background::default(),
             runs: None,
@@ -92,9 +98,13 @@ impl Default for SensitivityView {
     }
 }
 
-/// The characteristic a maneuver's sweep starts with: the one its sensitivity is
-/// usually quoted for.
-fn default_characteristic(maneuver: &Maneuver) -> Option<Characteristic> {
+/// The characteristic a sweep starts with: the one its sensitivity is usually quoted
+/// for (the tactical diameter's margin for the trials).
+fn default_characteristic(subject: &StudySubject) -> Option<Characteristic> {
+    let maneuver = match subject {
+        StudySubject::Trials => return Some(Criterion::TacticalDiameter.margin()),
+        StudySubject::Maneuver(maneuver) => maneuver,
+    };
     match maneuver {
         Maneuver::Zigzag(_) => Some(Characteristic::FirstOvershoot),
         Maneuver::Turning(_) => Some(Characteristic::TacticalDiameter),
@@ -164,17 +174,17 @@ impl SensitivityView {
     /// Starts a sweep of the session's edited ship, condition, approach speed and
     /// maneuver; `ctx`, if given, is woken as it progresses.
     pub fn start(&mut self, session: &Session, ctx: Option<&egui::Context>) {
-        let maneuver = match session.editor.maneuver() {
-            Ok(maneuver) => maneuver,
+        let subject = match session_subject(session, self.trials) {
+            Ok(subject) => subject,
             Err(e) => {
-                self.problem = Some(e.to_string());
+                self.problem = Some(e);
                 return;
             }
         };
         let Some(characteristic) = self
             .characteristic
-            .filter(|c| characteristics_of(&maneuver).contains(c))
-            .or_else(|| default_characteristic(&maneuver))
+            .filter(|c| subject.characteristics().contains(c))
+            .or_else(|| default_characteristic(&subject))
         else {
             self.problem = Some("a schedule of orders has no characteristics to sweep".to_owned());
             return;
@@ -185,7 +195,7 @@ impl SensitivityView {
         let setup = SweepSetup {
             percent: self.percent,
             include_dimensions: self.include_dimensions,
-            ..SweepSetup::new(session.condition, maneuver)
+            ..SweepSetup::new(session.condition, subject)
         };
         if let Some(ctx) = ctx {
             self.worker.set_wake(repaint(ctx));
@@ -216,7 +226,7 @@ impl SensitivityView {
             Err(e) => self.problem = Some(e.to_string()),
             Ok(Err(e)) => self.problem = Some(e.to_string()),
             Ok(Ok(runs)) => {
-                self.context = sweep_context(session);
+                self.context = study_context(session, self.trials);
                 self.caption = edited_caption(session);
                 self.matrix = Some(Arc::new(runs.matrix()));
                 self.runs = Some(Arc::new(runs));
@@ -327,17 +337,19 @@ impl SensitivityView {
     }
     /// The characteristic picker: the maneuver's own characteristics, whatever they
     /// are; a new choice re-ranks the finished sweep and shows its tornado.
-    fn characteristic_picker(&mut self, ui: &mut egui::Ui, maneuver: Option<&Maneuver>) {
+    fn characteristic_picker(&mut self, ui: &mut egui::Ui, subject: Option<&StudySubject>) {
         let label = ui.label("Tornado of");
-        // The finished sweep's columns, or the maneuver's characteristics before one.
+        // The finished sweep's columns, or the subject's characteristics before one.
         let names = match &self.runs {
             Some(runs) => runs.characteristics.clone(),
-            None => maneuver.map(characteristics_of).unwrap_or_default(),
+            None => subject
+                .map(StudySubject::characteristics)
+                .unwrap_or_default(),
         };
         let selected = self
             .characteristic
             .filter(|c| names.contains(c))
-            .or_else(|| maneuver.and_then(default_characteristic));
+            .or_else(|| subject.and_then(default_characteristic));
         let before = self.characteristic;
         egui::ComboBox::from_id_salt("sensitivity characteristic")
             .selected_text(selected.map_or_else(String::new, Characteristic::label))
@@ -365,8 +377,9 @@ impl SensitivityView {
         session: &Session,
         render_state: Option<&RenderState>,
     ) -> Option<String> {
-        let maneuver = session.editor.maneuver().ok();
+        let subject = session_subject(session, self.trials).ok();
         ui.horizontal(|ui| {
+            subject_switch(ui, &mut self.trials);
             ui.label("±");
             ui.add(
                 egui::DragValue::new(&mut self.percent)
@@ -401,7 +414,7 @@ impl SensitivityView {
                 .on_hover_text("one characteristic's ranking; click a bar to select its slider");
             self.show_chart(chart);
             ui.separator();
-            self.characteristic_picker(ui, maneuver.as_ref());
+            self.characteristic_picker(ui, subject.as_ref());
         });
         if let Some(problem) = &self.problem {
             ui.colored_label(egui::Color32::DARK_RED, problem);
@@ -480,16 +493,6 @@ fn outline_cell(figure: &mut Figure, matrix: &Matrix, row: usize, column: usize)
             ..LineStyle::solid(Color::BLACK)
         });
     }
-}
-
-/// Names the ship, condition and maneuver of a sweep, for its chart's title.
-fn sweep_context(session: &Session) -> String {
-    format!(
-        "{}, {}, {}",
-        session.file.name,
-        session.condition.name(),
-        session.editor.label()
-    )
 }
 
 impl AppView for SensitivityView {
