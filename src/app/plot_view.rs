@@ -10,7 +10,7 @@ use eframe::egui_wgpu::RenderState;
 use super::plot_texture::{PlotTexture, Quality};
 use crate::plot::figure::{Figure, Panel};
 use crate::plot::layout::{Layout, PanelLayout, layout_row_scaled, layout_scaled};
-use crate::plot::tessellate::tessellate;
+use crate::plot::tessellate::{Detail, tessellate_with};
 
 /// Panned or zoomed ranges of one panel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -143,6 +143,10 @@ impl PlotView {
                 Quality::Fine
             };
             self.needs_fine = quality == Quality::Fast;
+            let detail = match quality {
+                Quality::Fine => Detail::Fine,
+                Quality::Fast => Detail::Coarse,
+            };
             let zoomed = self.zoomed(figures);
             // Text and lines at the display's scale, however small the panel.
             let placed = match zoomed.as_slice() {
@@ -151,7 +155,11 @@ impl PlotView {
             };
             self.texture
                 .get_or_insert_with(|| PlotTexture::new(render_state))
-                .draw(render_state, &tessellate(&placed.scene), quality);
+                .draw(
+                    render_state,
+                    &tessellate_with(&placed.scene, detail),
+                    quality,
+                );
             self.placed = Some(placed);
             self.drawn = Some(key);
         }

@@ -18,8 +18,27 @@ use super::font::{Font, PathOp, TextPlacement, font};
 use super::mesh::{Mesh, Vertex};
 use super::scene::{Item, Scene};
 
-/// Curve flattening tolerance in pixels: below what the eye or the rasterizer resolves.
-const TOLERANCE_PX: f32 = 0.05;
+/// How finely curves (glyph outlines, round joins and caps) are flattened into
+/// straight segments.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Detail {
+    /// 0.05 px: below what the eye or the rasterizer resolves, for settled figures and
+    /// exports.
+    Fine,
+    /// 0.5 px: for the one-sample frames drawn while a figure moves (a playback, a
+    /// drag). A software rasterizer's time goes with the triangle count, and text is
+    /// most of the triangles; aliased edges hide the coarser curves.
+    Coarse,
+}
+
+impl Detail {
+    fn tolerance_px(self) -> f32 {
+        match self {
+            Detail::Fine => 0.05,
+            Detail::Coarse => 0.5,
+        }
+    }
+}
 
 fn polyline_path(points: &[[f64; 2]], closed: bool) -> Option<Path> {
     let (first, rest) = points.split_first()?;
@@ -40,7 +59,7 @@ struct GlyphMesh {
 
 /// Glyphs already filled, by glyph and size: a figure's text is the same few
 /// characters at a few sizes (tick labels above all), so each is filled once.
-type GlyphCache = HashMap<(u16, u64), Arc<GlyphMesh>>;
+type GlyphCache = HashMap<(u16, u64, Detail), Arc<GlyphMesh>>;
 
 /// Enough for several fonts sizes of every glyph a figure uses; past it the cache
 /// starts again rather than grow without bound.
@@ -89,8 +108,9 @@ fn glyph_mesh(
     filler: &mut FillTessellator,
     glyph: u16,
     size_px: f64,
+    detail: Detail,
 ) -> Arc<GlyphMesh> {
-    let key = (glyph, size_px.to_bits());
+    let key = (glyph, size_px.to_bits(), detail);
     if let Ok(cache) = glyph_cache().lock()
         && let Some(mesh) = cache.get(&key)
     {
@@ -98,7 +118,7 @@ fn glyph_mesh(
     }
     let mut buffers: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
     // TrueType outlines wind their holes the other way: non-zero fill.
-    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(FillRule::NonZero);
+    let options = FillOptions::tolerance(detail.tolerance_px()).with_fill_rule(FillRule::NonZero);
     let mut sink = BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array());
     let path = glyph_path(font, glyph, size_px);
     if filler.tessellate_path(&path, &options, &mut sink).is_err() {
@@ -128,10 +148,11 @@ fn fill_text(
     placement: &TextPlacement,
     size_px: f64,
     color: Color,
+    detail: Detail,
 ) {
     let rgba = color.to_f32();
     for &(glyph, origin) in &placement.glyphs {
-        let mesh = glyph_mesh(font, filler, glyph, size_px);
+        let mesh = glyph_mesh(font, filler, glyph, size_px, detail);
         let Ok(base) = u32::try_from(buffers.vertices.len()) else {
             return;
         };
@@ -148,8 +169,13 @@ fn fill_text(
     }
 }
 
-/// Tessellates every item of `scene` in order (later items draw on top).
+/// Tessellates every item of `scene` in order (later items draw on top), finely.
 pub fn tessellate(scene: &Scene) -> Mesh {
+    tessellate_with(scene, Detail::Fine)
+}
+
+/// [`tessellate`] with curves flattened to `detail`.
+pub fn tessellate_with(scene: &Scene, detail: Detail) -> Mesh {
     let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
     let mut stroker = StrokeTessellator::new();
     let mut filler = FillTessellator::new();
@@ -180,7 +206,7 @@ pub fn tessellate(scene: &Scene) -> Mesh {
                 } else {
                     LineCap::Butt
                 };
-                let options = StrokeOptions::tolerance(TOLERANCE_PX)
+                let options = StrokeOptions::tolerance(detail.tolerance_px())
                     .with_line_width(*width_px as f32)
                     .with_line_join(LineJoin::Round)
                     .with_line_cap(cap);
@@ -221,6 +247,7 @@ pub fn tessellate(scene: &Scene) -> Mesh {
                         &placement,
                         *size_px,
                         *color,
+                        detail,
                     );
                 }
             }
@@ -260,7 +287,8 @@ fn fill(
     rule: FillRule,
 ) -> TessellationResult {
     let rgba = color.to_f32();
-    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(rule);
+    // Polygons have no curves to flatten.
+    let options = FillOptions::tolerance(Detail::Fine.tolerance_px()).with_fill_rule(rule);
     without_partial_output(buffers, |buffers| {
         let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
             position_px: v.position().to_array(),
@@ -379,5 +407,27 @@ mod tests {
             label(0.0, [50.0, 70.0]),
         ]));
         assert_eq!(twice.triangle_count(), 2 * first.triangle_count());
+    }
+
+    #[test]
+    fn coarse_text_has_fewer_triangles_and_about_the_same_ink() {
+        let label = Item::Text {
+            text: "Ideal fluid: X 59, Y -2009 kN".into(),
+            position: [2.0, 50.0],
+            size_px: 13.0,
+            anchor: Anchor::Start,
+            rotation_deg: 0.0,
+            color: Color::BLACK,
+        };
+        let fine = tessellate(&scene(vec![label.clone()]));
+        let coarse = tessellate_with(&scene(vec![label]), Detail::Coarse);
+        assert!(
+            10 * coarse.triangle_count() < 7 * fine.triangle_count(),
+            "{} coarse, {} fine",
+            coarse.triangle_count(),
+            fine.triangle_count()
+        );
+        let (a, b) = (triangle_area(&coarse), triangle_area(&fine));
+        assert!((a - b).abs() < 0.05 * b, "{a} px² coarse, {b} px² fine");
     }
 }
