@@ -13,6 +13,7 @@ pub mod coefficients;
 pub mod condition;
 pub mod force_curves;
 pub mod history_csv;
+pub mod live;
 pub mod machinery;
 pub mod maneuver;
 pub mod model;

@@ -82,25 +82,35 @@ pub fn start<'a>(
     ship: &'a Ship,
     setup: &RunSetup,
 ) -> Result<(Simulator<'a>, SelfPropulsionPoint), ManeuverError> {
-    let approach = self_propulsion_point(ship, setup.condition, setup.approach_speed_m_s)?;
+    start_at(
+        ship,
+        setup.condition,
+        setup.approach_speed_m_s,
+        setup.integrator,
+    )
+}
+
+/// A simulator in steady straight motion at `approach_speed_m_s`, at the
+/// self-propulsion point of `condition` (what every maneuver starts from).
+pub fn start_at(
+    ship: &Ship,
+    condition: Condition,
+    approach_speed_m_s: f64,
+    integrator: Integrator,
+) -> Result<(Simulator<'_>, SelfPropulsionPoint), ManeuverError> {
+    let approach = self_propulsion_point(ship, condition, approach_speed_m_s)?;
     let initial = ShipState {
-        u_m_s: setup.approach_speed_m_s,
+        u_m_s: approach_speed_m_s,
         shaft_rate_rps: approach.shaft_rate_rps,
         ..ShipState::default()
     };
-    let engine = match setup.condition.engine_control() {
+    let engine = match condition.engine_control() {
         EngineControl::ConstantRate => EngineSetting::Rate(Ramp::constant(approach.shaft_rate_rps)),
         EngineControl::ConstantSteam => {
             EngineSetting::Steam(Ramp::constant(approach.steam_fraction))
         }
     };
-    let simulator = Simulator::new(
-        ship,
-        setup.condition.scale(),
-        initial,
-        engine,
-        setup.integrator,
-    );
+    let simulator = Simulator::new(ship, condition.scale(), initial, engine, integrator);
     Ok((simulator, approach))
 }
 

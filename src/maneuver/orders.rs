@@ -262,23 +262,29 @@ pub fn run(
     })?;
     for order in schedule.orders.iter().filter(|o| o.time_s <= end) {
         simulator.advance(order.time_s, None)?;
-        if let Some(helm) = order.helm_rad {
-            simulator.order_helm(helm);
-        }
-        match order.engine {
-            Some(EngineOrder::ShaftRate {
-                shaft_rate_rps,
-                ramp_s,
-            }) => simulator.order_shaft_rate(shaft_rate_rps, ramp_s),
-            Some(EngineOrder::Steam {
-                steam_fraction,
-                ramp_s,
-            }) => simulator.order_steam(steam_fraction, ramp_s),
-            None => {}
-        }
+        apply(simulator, order);
     }
     simulator.advance(end, None)?;
     Ok(())
+}
+
+/// Gives the order's helm and engine orders now (the live mode gives its orders
+/// through this too, so that a replay of its file repeats them exactly).
+pub fn apply(simulator: &mut Simulator<'_>, order: &Order) {
+    if let Some(helm) = order.helm_rad {
+        simulator.order_helm(helm);
+    }
+    match order.engine {
+        Some(EngineOrder::ShaftRate {
+            shaft_rate_rps,
+            ramp_s,
+        }) => simulator.order_shaft_rate(shaft_rate_rps, ramp_s),
+        Some(EngineOrder::Steam {
+            steam_fraction,
+            ramp_s,
+        }) => simulator.order_steam(steam_fraction, ramp_s),
+        None => {}
+    }
 }
 
 #[cfg(test)]

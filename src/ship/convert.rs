@@ -3,6 +3,7 @@
 //! together the assembled [`Ship`]. The model's types know nothing of the file.
 
 use crate::machinery::steering_gear::SteeringGear;
+use crate::machinery::telegraph::Telegraph;
 use crate::machinery::turbine::Turbine;
 use crate::model::HullGeometry;
 use crate::model::cross_flow::CrossFlow;
@@ -55,6 +56,24 @@ impl Ship {
             turbine: turbine(&file.turbine),
         }
     }
+}
+
+/// The live mode's telegraph: the file's table where it has one, the defaults for
+/// its turbine's rated rate otherwise (RPM to rev/s).
+pub fn telegraph(file: &ShipFile) -> Telegraph {
+    let mut telegraph = Telegraph::default_for(rpm_to_rps(file.turbine.n_rated_rpm));
+    if let Some(table) = &file.telegraph {
+        if let Some(ramp_s) = table.ramp_s {
+            telegraph.ramp_s = ramp_s;
+        }
+        if let Some(steam) = &table.steam_fraction {
+            telegraph.steam_fraction = steam.notches();
+        }
+        if let Some(rpm) = &table.rpm {
+            telegraph.shaft_rate_rps = rpm.notches().map(rpm_to_rps);
+        }
+    }
+    telegraph
 }
 
 /// Dimensional added-mass derivatives of Eqs. (18)-(20) from the bis system, whose

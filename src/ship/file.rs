@@ -23,6 +23,9 @@ pub struct ShipFile {
     pub rudder: RudderFile,
     pub steering_gear: SteeringGearFile,
     pub turbine: TurbineFile,
+    /// The live mode's engine telegraph; the defaults apply without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub telegraph: Option<TelegraphFile>,
 }
 
 /// Table 1 main dimensions.
@@ -215,4 +218,62 @@ pub struct TurbineFile {
     pub B_f: f64,
     pub A_b: f64,
     pub B_b: f64,
+}
+
+/// The engine telegraph of the live mode (docs/live.md): each sub-table, where given,
+/// sets all eight notches besides stop; what is left out keeps its default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TelegraphFile {
+    /// The time in which the engine reaches a new notch.
+    pub ramp_s: Option<f64>,
+    /// Steam fractions q* for CSRS, -1..1.
+    pub steam_fraction: Option<TelegraphNotchesFile>,
+    /// Shaft rates in RPM for CPRM and CPRS.
+    pub rpm: Option<TelegraphNotchesFile>,
+}
+
+/// One value per telegraph notch; ahead positive, astern negative (stop is 0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TelegraphNotchesFile {
+    pub full_ahead: f64,
+    pub half_ahead: f64,
+    pub slow_ahead: f64,
+    pub dead_slow_ahead: f64,
+    pub dead_slow_astern: f64,
+    pub slow_astern: f64,
+    pub half_astern: f64,
+    pub full_astern: f64,
+}
+
+impl TelegraphNotchesFile {
+    /// The keys and values from full astern to full ahead, without stop.
+    pub fn entries(&self) -> [(&'static str, f64); 8] {
+        [
+            ("full_astern", self.full_astern),
+            ("half_astern", self.half_astern),
+            ("slow_astern", self.slow_astern),
+            ("dead_slow_astern", self.dead_slow_astern),
+            ("dead_slow_ahead", self.dead_slow_ahead),
+            ("slow_ahead", self.slow_ahead),
+            ("half_ahead", self.half_ahead),
+            ("full_ahead", self.full_ahead),
+        ]
+    }
+
+    /// The nine notch values of [`crate::machinery::telegraph::Notch::ALL`].
+    pub fn notches(&self) -> [f64; 9] {
+        [
+            self.full_astern,
+            self.half_astern,
+            self.slow_astern,
+            self.dead_slow_astern,
+            0.0,
+            self.dead_slow_ahead,
+            self.slow_ahead,
+            self.half_ahead,
+            self.full_ahead,
+        ]
+    }
 }

@@ -7,6 +7,8 @@ use std::fmt;
 use crate::ship::file::{PropellerCurveFile, Rotation, ShipFile};
 use crate::toml_source::dotted_path;
 
+mod telegraph;
+
 /// One broken rule, naming the field by its path in the ship file.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Violation {
@@ -192,6 +194,8 @@ pub fn validate(ship: &ShipFile) -> Result<(), Vec<Violation>> {
         Range::Positive,
     );
     c.num(&["steering_gear", "T_L_s"], s.T_L_s, Range::NonNegative);
+
+    c.telegraph(ship);
 
     let t = &ship.turbine;
     c.num(&["turbine", "P_rated_kW"], t.P_rated_kW, Range::Positive);

@@ -2,6 +2,7 @@
 //! classical fourth-order Runge-Kutta with a fixed step as the reference; steps that end
 //! on every control breakpoint, and events located between steps.
 
+pub mod checkpoint;
 pub mod controls;
 pub mod dormand_prince;
 pub mod events;

@@ -1,0 +1,127 @@
+//! The live session's orders, as given and as saved: an orders file
+//! ([`crate::maneuver::orders`]) that `quadrant run --maneuver orders:FILE` replays.
+//! Each order keeps the file's units (degrees, RPM) and is given to the simulator
+//! through the same conversions as the file's parser, so the replay repeats it.
+
+use serde::Serialize;
+
+use crate::maneuver::orders::{EngineOrder, Order};
+use crate::units::rpm_to_rps;
+
+/// One order of the session, in the orders file's units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RecordedOrder {
+    pub time_s: f64,
+    /// Positive to port.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub helm_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rpm: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steam_fraction: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ramp_s: Option<f64>,
+}
+
+impl RecordedOrder {
+    pub fn helm(time_s: f64, helm_deg: f64) -> Self {
+        Self {
+            time_s,
+            helm_deg: Some(helm_deg),
+            rpm: None,
+            steam_fraction: None,
+            ramp_s: None,
+        }
+    }
+
+    /// The order as the simulator takes it (as `OrderSchedule::parse` builds it).
+    pub fn to_order(&self) -> Order {
+        let ramp_s = self.ramp_s.unwrap_or(0.0);
+        let engine = match (self.rpm, self.steam_fraction) {
+            (Some(rpm), _) => Some(EngineOrder::ShaftRate {
+                shaft_rate_rps: rpm_to_rps(rpm),
+                ramp_s,
+            }),
+            (None, Some(steam_fraction)) => Some(EngineOrder::Steam {
+                steam_fraction,
+                ramp_s,
+            }),
+            (None, None) => None,
+        };
+        Order {
+            time_s: self.time_s,
+            helm_rad: self.helm_deg.map(f64::to_radians),
+            engine,
+            line: None,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct OrdersFile<'a> {
+    duration_s: f64,
+    order: &'a [RecordedOrder],
+}
+
+/// The orders file of a session that has run `duration_s`, after a comment header
+/// (`header` lines, each written as `# line`).
+pub fn orders_file_text(
+    header: &[String],
+    duration_s: f64,
+    orders: &[RecordedOrder],
+) -> Result<String, toml::ser::Error> {
+    let body = toml::to_string(&OrdersFile {
+        duration_s,
+        order: orders,
+    })?;
+    let mut text: String = header.iter().map(|line| format!("# {line}\n")).collect();
+    text.push_str(&body);
+    Ok(text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::maneuver::orders::OrderSchedule;
+
+    #[test]
+    fn a_written_file_parses_back_to_the_same_orders() {
+        let orders = [
+            RecordedOrder::helm(12.345_678_901_234_5, -35.0),
+            RecordedOrder {
+                time_s: 40.1,
+                helm_deg: None,
+                rpm: None,
+                steam_fraction: Some(-0.25),
+                ramp_s: Some(27.0),
+            },
+            RecordedOrder {
+                time_s: 61.0,
+                helm_deg: Some(5.0),
+                rpm: Some(66.5),
+                steam_fraction: None,
+                ramp_s: Some(10.0),
+            },
+        ];
+        let text = orders_file_text(&["made by a test".to_owned()], 100.5, &orders)
+            .map_err(|e| e.to_string());
+        let Ok(text) = text else {
+            panic!("{text:?}");
+        };
+        assert!(text.starts_with("# made by a test\n"), "{text}");
+        let parsed = OrderSchedule::parse(&text, "live.toml").map_err(|e| e.to_string());
+        let Ok(parsed) = parsed else {
+            panic!("{parsed:?}\n{text}");
+        };
+        assert_eq!(parsed.duration_s, Some(100.5));
+        let given: Vec<Order> = orders
+            .iter()
+            .enumerate()
+            .map(|(i, o)| Order {
+                line: parsed.orders[i].line,
+                ..o.to_order()
+            })
+            .collect();
+        assert_eq!(parsed.orders, given);
+    }
+}
