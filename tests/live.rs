@@ -1,0 +1,101 @@
+//! The live mode's recording replayed through the command line: a conned session
+//! saved as an orders file, and `quadrant run --maneuver orders:FILE` ends where the
+//! session ended.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
+mod common;
+
+use assert_cmd::Command;
+use quadrant::condition::Condition;
+use quadrant::live::LiveRun;
+use quadrant::machinery::telegraph::Notch;
+use quadrant::ship::convert::telegraph;
+
+/// A session of a few minutes at x30 in frames of uneven wall time, with helm and
+/// telegraph orders between them.
+fn conned(condition: Condition) -> LiveRun {
+    let file = common::tanker_file();
+    let ship = common::tanker();
+    let speed = ship.approach_speed_m_s;
+    let mut live = LiveRun::start(ship, condition, speed, telegraph(&file)).unwrap();
+    live.paused = false;
+    live.warp = 30.0;
+    let mut frame = 0usize;
+    let mut play = |live: &mut LiveRun, frames: usize| {
+        for _ in 0..frames {
+            frame += 1;
+            live.advance_wall(0.011 + 0.007 * (frame % 4) as f64)
+                .unwrap();
+        }
+    };
+    play(&mut live, 40);
+    live.turn_wheel(-7);
+    play(&mut live, 150);
+    live.ring(Notch::HalfAstern);
+    play(&mut live, 100);
+    live.order_helm_deg(20.0);
+    play(&mut live, 120);
+    live.move_telegraph(3);
+    play(&mut live, 60);
+    live
+}
+
+/// The last row's x0_m and y0_m of the run's CSV.
+fn replayed_end(orders: &std::path::Path, condition: &str, csv: &std::path::Path) -> [f64; 2] {
+    let mut command = Command::cargo_bin("quadrant").unwrap();
+    command.current_dir(env!("CARGO_MANIFEST_DIR"));
+    let maneuver = format!("orders:{}", orders.display());
+    let out = command
+        .args(["run", "--condition", condition, "--maneuver", &maneuver])
+        .arg("--csv")
+        .arg(csv)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(csv).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let last: Vec<&str> = text.lines().last().unwrap().split(',').collect();
+    let column = |name: &str| {
+        let i = header.iter().position(|h| *h == name).unwrap();
+        last[i].parse::<f64>().unwrap()
+    };
+    [column("x0_m"), column("y0_m")]
+}
+
+#[test]
+fn a_saved_session_replays_through_run_to_the_same_position() {
+    let dir = tempfile::tempdir().unwrap();
+    for (condition, name) in [(Condition::Csrs, "csrs"), (Condition::Cprs, "cprs")] {
+        let live = conned(condition);
+        let path = dir.path().join(format!("session_{name}.toml"));
+        live.save(&path, "ships/tanker.toml").unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert!(text.contains(&format!("--condition {name}")), "{text}");
+        assert_eq!(text.matches("[[order]]").count(), 4, "{text}");
+        let [x, y] = replayed_end(&path, name, &dir.path().join("run.csv"));
+        let present = live.present().state;
+        let gap = (x - present.x0_m).hypot(y - present.y0_m);
+        eprintln!(
+            "{name}: live ends at ({:.6}, {:.6}) m after {:.2} s, the replay {gap:.3e} m from it",
+            present.x0_m,
+            present.y0_m,
+            live.time_s()
+        );
+        assert!(
+            gap < 1e-6,
+            "{name}: the replay ends {gap} m from the session"
+        );
+        // The session went somewhere: more than a kilometre, with a real turn.
+        assert!(present.x0_m.hypot(present.y0_m) > 1000.0, "{present:?}");
+        assert!(present.psi_rad.abs() > 0.3, "{present:?}");
+    }
+}
