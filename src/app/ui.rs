@@ -16,7 +16,7 @@ use super::panels::{CoefficientPanel, RunPanel, ShipPanel};
 use super::screenshot::{Screenshot, ScreenshotOutcome};
 use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
-use super::views::{PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views};
+use super::views::{LiveView, PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views};
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
 
@@ -68,6 +68,7 @@ impl QuadrantApp {
         let mut views = Views::default();
         if let Some(time_s) = options.time_s {
             views.playback.cursor.time_s = time_s;
+            views.live.start_time_s = Some(time_s);
         }
         Ok(Self {
             session,
@@ -178,6 +179,15 @@ impl QuadrantApp {
 
     pub fn playback_mut(&mut self) -> &mut PlaybackView {
         &mut self.views.playback
+    }
+
+    /// The Live view (its conned run, chart options and message).
+    pub fn live(&self) -> &LiveView {
+        &self.views.live
+    }
+
+    pub fn live_mut(&mut self) -> &mut LiveView {
+        &mut self.views.live
     }
 
     /// The sensitivity explorer (its sweep and chart).

@@ -14,7 +14,7 @@ pub struct GuiArgs {
     /// The maneuver to start with (default zigzag:20/20).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Option<ManeuverArg>,
-    /// The view to open: trajectory, time, playback, forces, crossflow, propulsion,
+    /// The view to open: trajectory, time, playback, live, forces, crossflow, propulsion,
     /// characteristics, sensitivity or trials.
     #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
     view: Option<View>,

@@ -19,7 +19,7 @@ use thiserror::Error;
 
 use crate::condition::{Condition, EngineControl};
 use crate::machinery::telegraph::{Notch, Telegraph};
-use crate::maneuver::{MAX_RUN_DURATION_S, ManeuverError, orders, start_at};
+use crate::maneuver::{MAX_RUN_DURATION_S, ManeuverError, OrderSchedule, orders, start_at};
 use crate::model::ship::Ship;
 use crate::playback::{Instant, MechanismForces};
 use crate::simulation::checkpoint::Checkpoint;
@@ -216,6 +216,29 @@ impl LiveRun {
         self.present_sample = simulator.current_sample();
         self.frontier = frontier;
         Ok(())
+    }
+
+    /// Takes the con from a recorded schedule: each of its orders up to `until_s` is
+    /// given at its time (and recorded again), then the run goes on to `until_s`.
+    pub fn follow(&mut self, schedule: &OrderSchedule, until_s: f64) -> Result<(), LiveError> {
+        for order in schedule.orders.iter().filter(|o| o.time_s <= until_s) {
+            if order.time_s < self.time_s() {
+                continue;
+            }
+            self.step_to(order.time_s)?;
+            let recorded = RecordedOrder::of(order);
+            if let Some(helm_deg) = recorded.helm_deg {
+                self.helm_deg = helm_deg;
+            }
+            if recorded.rpm.is_some() || recorded.steam_fraction.is_some() {
+                self.notch = Notch::ALL.into_iter().find(|n| {
+                    recorded.steam_fraction == Some(self.telegraph.steam_fraction(*n))
+                        || recorded.rpm == Some(rps_to_rpm(self.telegraph.shaft_rate_rps(*n)))
+                });
+            }
+            self.give(recorded);
+        }
+        self.step_to(until_s)
     }
 
     /// Gives `order` now, records it, and makes the present the frontier.

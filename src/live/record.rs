@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use crate::maneuver::orders::{EngineOrder, Order};
-use crate::units::rpm_to_rps;
+use crate::units::{rpm_to_rps, rps_to_rpm};
 
 /// One order of the session, in the orders file's units.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -31,6 +31,28 @@ impl RecordedOrder {
             rpm: None,
             steam_fraction: None,
             ramp_s: None,
+        }
+    }
+
+    /// A schedule's order in the file's units (degrees, RPM).
+    pub fn of(order: &Order) -> Self {
+        let (rpm, steam_fraction, ramp_s) = match order.engine {
+            Some(EngineOrder::ShaftRate {
+                shaft_rate_rps,
+                ramp_s,
+            }) => (Some(rps_to_rpm(shaft_rate_rps)), None, Some(ramp_s)),
+            Some(EngineOrder::Steam {
+                steam_fraction,
+                ramp_s,
+            }) => (None, Some(steam_fraction), Some(ramp_s)),
+            None => (None, None, None),
+        };
+        Self {
+            time_s: order.time_s,
+            helm_deg: order.helm_rad.map(f64::to_degrees),
+            rpm,
+            steam_fraction,
+            ramp_s,
         }
     }
 

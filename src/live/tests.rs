@@ -217,3 +217,27 @@ fn nothing_to_save_before_time_moves() {
         Err(LiveError::NothingToSave)
     ));
 }
+
+#[test]
+fn following_a_schedule_takes_the_con_where_its_replay_stands() {
+    let live = conned_session();
+    let text = ok(live.orders_file("ships/tanker.toml"));
+    let schedule = match OrderSchedule::parse(&text, "live.toml") {
+        Ok(schedule) => schedule,
+        Err(e) => panic!("{e}"),
+    };
+    // Up to 10 s after the fourth order (the wheel's second turn to -20 deg).
+    let until_s = live.orders()[3].time_s + 10.0;
+    let mut follower = tanker_live(Condition::Csrs);
+    ok(follower.follow(&schedule, until_s));
+    assert_eq!(follower.time_s(), until_s);
+    assert_eq!(follower.orders().len(), 4);
+    assert_eq!(follower.notch(), Some(Notch::FullAstern));
+    assert_eq!(follower.ordered_helm_deg(), -20.0);
+    let run = replay(&live, &text, Some(until_s));
+    let gap = run
+        .history
+        .last()
+        .map(|s| distance_m(&s.state, &follower.present().state));
+    assert!(gap.is_some_and(|g| g < 1e-6), "{gap:?}");
+}

@@ -6,6 +6,7 @@ pub mod characteristics;
 mod curves_view;
 mod figures;
 mod forces;
+pub mod live;
 pub mod playback;
 mod runs_view;
 pub mod sensitivity;
@@ -22,6 +23,7 @@ use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use curves_view::CurvesView;
 pub use forces::{ForcesView, HullFigure};
+pub use live::LiveView;
 pub use playback::PlaybackView;
 pub use runs_view::RunsView;
 pub use sensitivity::SensitivityView;
@@ -33,6 +35,7 @@ pub enum View {
     Trajectory,
     Time,
     Playback,
+    Live,
     Forces,
     CrossFlow,
     Propulsion,
@@ -42,10 +45,11 @@ pub enum View {
 }
 
 impl View {
-    pub const ALL: [View; 9] = [
+    pub const ALL: [View; 10] = [
         View::Trajectory,
         View::Time,
         View::Playback,
+        View::Live,
         View::Forces,
         View::CrossFlow,
         View::Propulsion,
@@ -60,6 +64,7 @@ impl View {
             View::Trajectory => "trajectory",
             View::Time => "time",
             View::Playback => "playback",
+            View::Live => "live",
             View::Forces => "forces",
             View::CrossFlow => "crossflow",
             View::Propulsion => "propulsion",
@@ -73,7 +78,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity, trials"
+    "unknown view `{0}`; valid: trajectory, time, playback, live, forces, crossflow, propulsion, characteristics, sensitivity, trials"
 )]
 pub struct UnknownView(pub String);
 
@@ -132,6 +137,7 @@ pub struct Views {
     pub trajectory: RunsView,
     pub time: RunsView,
     pub playback: PlaybackView,
+    pub live: LiveView,
     pub forces: ForcesView,
     pub cross_flow: CurvesView,
     pub propulsion: CurvesView,
@@ -146,6 +152,7 @@ impl Default for Views {
             trajectory: RunsView::trajectory(),
             time: RunsView::time(),
             playback: PlaybackView::default(),
+            live: LiveView::default(),
             forces: ForcesView::default(),
             cross_flow: CurvesView::cross_flow(),
             propulsion: CurvesView::propulsion(),
@@ -162,6 +169,7 @@ impl Views {
             View::Trajectory => &self.trajectory,
             View::Time => &self.time,
             View::Playback => &self.playback,
+            View::Live => &self.live,
             View::Forces => &self.forces,
             View::CrossFlow => &self.cross_flow,
             View::Propulsion => &self.propulsion,
@@ -176,6 +184,7 @@ impl Views {
             View::Trajectory => &mut self.trajectory,
             View::Time => &mut self.time,
             View::Playback => &mut self.playback,
+            View::Live => &mut self.live,
             View::Forces => &mut self.forces,
             View::CrossFlow => &mut self.cross_flow,
             View::Propulsion => &mut self.propulsion,
@@ -211,6 +220,7 @@ mod tests {
                 "Trajectory",
                 "Time histories",
                 "Playback",
+                "Live",
                 "Hull forces",
                 "Cross flow",
                 "Propeller and rudder",

@@ -8,6 +8,7 @@ pub mod extent;
 pub mod force_history;
 pub mod heat_map;
 pub mod hull_forces;
+pub mod live;
 pub mod monte_carlo;
 pub mod playback;
 pub mod propulsion;

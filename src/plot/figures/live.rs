@@ -1,0 +1,321 @@
+//! The live mode's picture: on the left the chart that follows the ship (north-up or
+//! head-up) with its wake, the predicted track at the present orders and the ship's
+//! outline to scale; on the right the hull close up, with the rudder at its executed
+//! angle, the velocity and drift angle, an arrow for each mechanism and the total at
+//! its centre of action and the pivot point, drawn by the playback's functions.
+
+use glam::{DAffine2, DVec2};
+
+use crate::live::LiveRun;
+use crate::playback::{Instant, Mechanism, force_arrows};
+use crate::plot::figure::{
+    Arrow, Axis, Dash, Figure, Label, LegendPosition, LineStyle, Panel, Series,
+};
+use crate::plot::figures::HullOutline;
+use crate::plot::figures::playback::forces::{self, ForceScale, ForceUnits};
+use crate::plot::figures::playback::{LONGEST_ARROW_LENGTHS, VIEW_HALF_LENGTHS, ship};
+use crate::plot::figures::style;
+use crate::simulation::history::History;
+
+/// The chart's half-widths offered, in metres.
+pub const RANGES_M: [f64; 5] = [500.0, 1000.0, 2000.0, 4000.0, 8000.0];
+
+/// What the live picture shows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiveChartOptions {
+    /// The ship's heading up instead of north.
+    pub head_up: bool,
+    /// The chart's half-width around the ship.
+    pub range_m: f64,
+    /// The mechanisms drawn (the total is always drawn).
+    pub shown: Vec<Mechanism>,
+    pub nondimensional: bool,
+}
+
+impl Default for LiveChartOptions {
+    fn default() -> Self {
+        Self {
+            head_up: false,
+            range_m: 1000.0,
+            shown: Mechanism::ALL.to_vec(),
+            nondimensional: false,
+        }
+    }
+}
+
+/// The drawing's map for the chart: north-up leaves earth axes as they are; head-up
+/// turns them about the ship by its heading psi, so that its bow points up and the
+/// axes read across and ahead of it, from the ship.
+fn view_map(instant: &Instant, head_up: bool) -> DAffine2 {
+    if head_up {
+        let centre = DVec2::new(instant.state.y0_m, instant.state.x0_m);
+        DAffine2::from_angle(instant.state.psi_rad) * DAffine2::from_translation(-centre)
+    } else {
+        DAffine2::IDENTITY
+    }
+}
+
+fn mapped(view: &DAffine2, points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
+    points
+        .map(|p| view.transform_point2(DVec2::from(p)).to_array())
+        .collect()
+}
+
+/// The predicted track from the present on.
+fn predicted_points(prediction: &History, instant: &Instant) -> impl Iterator<Item = [f64; 2]> {
+    std::iter::once([instant.state.y0_m, instant.state.x0_m]).chain(
+        prediction
+            .samples
+            .iter()
+            .filter(|s| s.time_s > instant.time_s)
+            .map(|s| [s.state.y0_m, s.state.x0_m]),
+    )
+}
+
+fn axes(head_up: bool, centre: [f64; 2], half: f64) -> (Axis, Axis) {
+    if head_up {
+        (
+            Axis::with_range("across, to starboard (m)", -half, half),
+            Axis::with_range("ahead (m)", -half, half),
+        )
+    } else {
+        (
+            Axis::with_range("y0 (m)", centre[0] - half, centre[0] + half),
+            Axis::with_range("x0 (m)", centre[1] - half, centre[1] + half),
+        )
+    }
+}
+
+/// The chart: wake, predicted track, the ship to scale and a north arrow head-up.
+fn chart_panel(
+    live: &LiveRun,
+    prediction: &History,
+    instant: &Instant,
+    options: &LiveChartOptions,
+    horizon_s: f64,
+) -> Panel {
+    let ship_data = live.ship();
+    let view = view_map(instant, options.head_up);
+    let centre = view
+        .transform_point2(DVec2::new(instant.state.y0_m, instant.state.x0_m))
+        .to_array();
+    let half = options.range_m;
+    let (x, y) = axes(options.head_up, centre, half);
+    let mut panel = Panel::new(
+        format!(
+            "t = {:.0} s, {}",
+            instant.time_s,
+            if options.head_up {
+                "head-up"
+            } else {
+                "north-up"
+            }
+        ),
+        x,
+        y,
+    );
+    panel.equal_scale = true;
+    panel.legend = LegendPosition::TopRight;
+    panel.series.push(Series {
+        label: "wake".to_owned(),
+        points: mapped(&view, live.track().map(|s| [s.state.y0_m, s.state.x0_m])),
+        style: style::RunStyle::Series.line(0),
+    });
+    panel.series.push(Series {
+        label: format!("predicted, {horizon_s:.0} s"),
+        points: mapped(&view, predicted_points(prediction, instant)),
+        style: LineStyle {
+            color: style::CURSOR,
+            width: style::RUN_WIDTH,
+            dash: Dash::LongDash,
+        },
+    });
+    let frame = view * ship::frame_of(&instant.state);
+    let outline = HullOutline::of_ship(ship_data);
+    panel.shapes.push(ship::hull_shape(
+        &outline,
+        &frame,
+        style::RunStyle::Series.color(0).with_alpha(160),
+        style::INK,
+    ));
+    let (velocity, _) = ship::velocity_arrow(&instant.state, &frame);
+    panel.arrows.push(velocity);
+    if options.head_up {
+        let north = view.transform_vector2(DVec2::new(0.0, 0.12 * half));
+        let from = [centre[0] - 0.85 * half, centre[1] + 0.75 * half];
+        panel.arrows.push(Arrow {
+            from,
+            to: [from[0] + north.x, from[1] + north.y],
+            style: LineStyle::solid(style::INK),
+            label: "N".to_owned(),
+        });
+    }
+    panel
+}
+
+/// The hull close up with its forces, as the playback draws it.
+fn hull_panel(
+    live: &LiveRun,
+    instant: &Instant,
+    scale: &ForceScale,
+    options: &LiveChartOptions,
+) -> Panel {
+    let ship_data = live.ship();
+    let length_m = ship_data.hull.length_m;
+    let view = view_map(instant, options.head_up);
+    let centre = view
+        .transform_point2(DVec2::new(instant.state.y0_m, instant.state.x0_m))
+        .to_array();
+    let half = VIEW_HALF_LENGTHS * length_m;
+    let (x, y) = axes(options.head_up, centre, half);
+    let mut panel = Panel::new("Forces on the hull", x, y);
+    panel.equal_scale = true;
+    panel.legend = LegendPosition::TopRight;
+    let units = if options.nondimensional {
+        ForceUnits::nondimensional(ship_data, live.approach_speed_m_s())
+    } else {
+        ForceUnits::Kilonewton
+    };
+    let frame = view * ship::frame_of(&instant.state);
+    let outline = HullOutline::of_ship(ship_data);
+    panel.shapes.push(ship::hull_shape(
+        &outline,
+        &frame,
+        style::RunStyle::Series.color(0).with_alpha(90),
+        style::RunStyle::Series.color(0),
+    ));
+    panel.series.push(ship::rudder_series(
+        ship_data.rudder.x_r_m,
+        length_m,
+        instant.rudder_angle_rad,
+        &frame,
+    ));
+    let (velocity, speed) = ship::velocity_arrow(&instant.state, &frame);
+    panel.arrows.push(velocity);
+    panel.labels.push(speed);
+    let arrows = force_arrows(&instant.forces, &options.shown, length_m);
+    let drawing = forces::draw_arrows(&arrows, &frame, scale, length_m, units);
+    panel.arrows.extend(drawing.arrows);
+    panel.series.extend(drawing.series);
+    panel.labels.extend(drawing.labels);
+    if let Some((marker, label)) = ship::pivot_marker(instant, length_m, &frame) {
+        panel.shapes.push(marker);
+        panel.labels.push(label);
+    }
+    panel.arrows.push(forces::scale_bar(
+        scale,
+        [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+        units,
+    ));
+    for arrow in &arrows {
+        panel.series.push(Series {
+            label: format!("{}: {}", arrow.title(), units.write(arrow.force)),
+            points: Vec::new(),
+            style: forces::arrow_style(arrow.mechanism),
+        });
+    }
+    panel.labels.push(Label {
+        at: [centre[0] - 0.95 * half, centre[1] + 0.9 * half],
+        text: format!("helm ordered {:.0} deg", live.ordered_helm_deg()),
+    });
+    panel
+}
+
+/// One force scale for the session so far and the prediction: the largest force
+/// drawn [`LONGEST_ARROW_LENGTHS`] L long.
+pub fn session_scale(live: &LiveRun, prediction: &History) -> ForceScale {
+    let longest = LONGEST_ARROW_LENGTHS * live.ship().hull.length_m;
+    let a = ForceScale::for_run(live.wake(), longest);
+    let b = ForceScale::for_run(prediction, longest);
+    if a.metres_per_newton <= b.metres_per_newton {
+        a
+    } else {
+        b
+    }
+}
+
+/// The live picture: chart and hull, side by side.
+pub fn live_figure(
+    live: &LiveRun,
+    prediction: &History,
+    horizon_s: f64,
+    scale: &ForceScale,
+    options: &LiveChartOptions,
+) -> Figure {
+    let instant = live.present();
+    Figure::new(
+        format!("Live: {}, {}", live.ship().name, live.condition()),
+        2,
+        vec![
+            chart_panel(live, prediction, &instant, options, horizon_s),
+            hull_panel(live, &instant, scale, options),
+        ],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::condition::Condition;
+    use crate::plot::figures::test_support::{tanker, tanker_file};
+    use crate::ship::convert::telegraph;
+
+    #[test]
+    fn head_up_puts_the_bow_up_and_the_prediction_ahead() {
+        let ship = tanker();
+        let speed = ship.approach_speed_m_s;
+        let live = LiveRun::start(ship, Condition::Csrs, speed, telegraph(&tanker_file()));
+        let Ok(mut live) = live else {
+            panic!("no start");
+        };
+        live.order_helm_deg(-20.0);
+        live.paused = false;
+        live.warp = 60.0;
+        for _ in 0..60 {
+            if let Err(e) = live.advance_wall(0.05) {
+                panic!("{e}");
+            }
+        }
+        let prediction = live.prediction(120.0).unwrap_or_default();
+        let scale = session_scale(&live, &prediction);
+        let options = LiveChartOptions {
+            head_up: true,
+            ..LiveChartOptions::default()
+        };
+        let figure = live_figure(&live, &prediction, 120.0, &scale, &options);
+        assert_eq!(figure.panels.len(), 2);
+        let chart = &figure.panels[0];
+        // The ship turned (heading well off north) but head-up its bow points up:
+        // the outline's highest point lies on the centre line, L/2 ahead.
+        let heading = live.present().state.psi_rad;
+        assert!(heading.abs() > 0.5, "{heading}");
+        let bow = chart.shapes[0]
+            .points
+            .iter()
+            .fold(
+                [0.0, f64::NEG_INFINITY],
+                |m, p| if p[1] > m[1] { *p } else { m },
+            );
+        assert!(bow[0].abs() < 1.0, "{bow:?}");
+        assert!(
+            (bow[1] - 0.5 * live.ship().hull.length_m).abs() < 0.05 * live.ship().hull.length_m,
+            "{bow:?}"
+        );
+        // The prediction starts at the ship and, with the helm to starboard, bends to
+        // starboard (x > 0 head-up) ahead of it.
+        let predicted = &chart.series[1].points;
+        assert_eq!(predicted[0], [0.0, 0.0]);
+        let end = predicted[predicted.len() - 1];
+        assert!(end[1] > 300.0 && end[0] > 50.0, "{end:?}");
+        // The wake's start lies astern, and to starboard: the turn's centre is there.
+        let wake = &chart.series[0].points;
+        assert!(wake[0][1] < -500.0 && wake[0][0] > 500.0, "{:?}", wake[0]);
+        // The hull panel has an arrow per mechanism and the total.
+        let legend = figure.panels[1]
+            .series
+            .iter()
+            .filter(|s| s.points.is_empty())
+            .count();
+        assert_eq!(legend, Mechanism::ALL.len() + 1);
+    }
+}
