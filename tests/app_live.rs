@@ -1,0 +1,118 @@
+//! The Live view driven headlessly with egui_kittest: the bridge's keys move the helm
+//! and the telegraph, the executed rudder follows at the steering gear's rate, and
+//! space pauses the run.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
+use eframe::egui::{Key, Modifiers};
+use egui_kittest::Harness;
+use quadrant::app::views::View;
+use quadrant::app::{GuiOptions, QuadrantApp};
+use quadrant::machinery::telegraph::Notch;
+use quadrant::maneuver::Maneuver;
+
+fn harness() -> Harness<'static, QuadrantApp> {
+    let options = GuiOptions {
+        maneuver: Some(Maneuver::parse("zigzag:20/20").unwrap()),
+        view: Some(View::Live),
+        ..GuiOptions::default()
+    };
+    let app = QuadrantApp::from_options(&options).unwrap();
+    let mut harness = Harness::builder()
+        .with_size(eframe::egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(move |cc| {
+            app.with_window_samples(1)
+                .with_painted_backdrop()
+                .attach(cc)
+        });
+    harness.state_mut().session.wait();
+    harness.run_steps(2);
+    harness
+}
+
+fn press(harness: &mut Harness<'static, QuadrantApp>, key: Key) {
+    harness.key_press(key);
+    harness.run_steps(1);
+}
+
+#[test]
+fn keys_move_the_helm_and_the_telegraph_and_the_rudder_follows_at_the_gear_rate() {
+    let mut harness = harness();
+    let run = harness
+        .state()
+        .live()
+        .run
+        .as_ref()
+        .expect("the view starts a session");
+    assert!(!run.paused, "the view starts running");
+    assert_eq!(run.ordered_helm_deg(), 0.0);
+    // Two presses of the right arrow: 10 deg to starboard (negative).
+    press(&mut harness, Key::ArrowRight);
+    let t_order = harness.state().live().run.as_ref().unwrap().time_s();
+    press(&mut harness, Key::ArrowRight);
+    let run = harness.state().live().run.as_ref().unwrap();
+    assert_eq!(run.ordered_helm_deg(), -10.0);
+    assert_eq!(run.orders().len(), 2);
+    // The rudder sweeps at 2.32 deg/s from the first order on.
+    harness.run_steps(5);
+    let run = harness.state().live().run.as_ref().unwrap();
+    let elapsed = run.time_s() - t_order;
+    assert!(elapsed > 0.0, "time moves while running");
+    let expected = -(2.32 * elapsed).min(10.0);
+    let executed = run.present().rudder_angle_rad.to_degrees();
+    assert!(
+        (executed - expected).abs() < 1e-6,
+        "executed {executed} deg after {elapsed} s, expected {expected}"
+    );
+    // Shift + left: hard over to port; 0: midships.
+    harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowLeft);
+    harness.run_steps(1);
+    assert_eq!(
+        harness
+            .state()
+            .live()
+            .run
+            .as_ref()
+            .unwrap()
+            .ordered_helm_deg(),
+        40.0
+    );
+    press(&mut harness, Key::Num0);
+    assert_eq!(
+        harness
+            .state()
+            .live()
+            .run
+            .as_ref()
+            .unwrap()
+            .ordered_helm_deg(),
+        0.0
+    );
+    // Down arrow: one notch astern of the approach (full ahead's steam is nearest the
+    // tanker's approach), then one more.
+    press(&mut harness, Key::ArrowDown);
+    assert_eq!(
+        harness.state().live().run.as_ref().unwrap().notch(),
+        Some(Notch::HalfAhead)
+    );
+    press(&mut harness, Key::ArrowDown);
+    press(&mut harness, Key::ArrowUp);
+    let run = harness.state().live().run.as_ref().unwrap();
+    assert_eq!(run.notch(), Some(Notch::HalfAhead));
+    assert_eq!(
+        run.orders().last().and_then(|o| o.steam_fraction),
+        Some(0.5)
+    );
+    // Space pauses: time stands still over many frames.
+    press(&mut harness, Key::Space);
+    let paused_at = harness.state().live().run.as_ref().unwrap().time_s();
+    harness.run_steps(10);
+    let run = harness.state().live().run.as_ref().unwrap();
+    assert!(run.paused);
+    assert_eq!(run.time_s(), paused_at);
+}
