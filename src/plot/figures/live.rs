@@ -8,9 +8,7 @@ use glam::{DAffine2, DVec2};
 
 use crate::live::LiveRun;
 use crate::playback::{Instant, Mechanism, force_arrows};
-use crate::plot::figure::{
-    Arrow, Axis, Dash, Figure, Label, LegendPosition, LineStyle, Panel, Series,
-};
+use crate::plot::figure::{Arrow, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::figures::HullOutline;
 use crate::plot::figures::playback::forces::{self, ForceScale, ForceUnits};
 use crate::plot::figures::playback::{LONGEST_ARROW_LENGTHS, VIEW_HALF_LENGTHS, ship};
@@ -214,10 +212,6 @@ fn hull_panel(
             style: forces::arrow_style(arrow.mechanism),
         });
     }
-    panel.labels.push(Label {
-        at: [centre[0] - 0.95 * half, centre[1] + 0.9 * half],
-        text: format!("helm ordered {:.0} deg", live.ordered_helm_deg()),
-    });
     panel
 }
 
