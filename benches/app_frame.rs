@@ -11,6 +11,9 @@
 //! "with re-simulation" also waits for the new run of the 20/20 zigzag first, so it is
 //! the time until the frame shows the changed run.
 //! "while playing" is the playback view with its cursor running instead of a drag.
+//! "live" is the Live view conning the tanker at x60 in a hard turn: each frame
+//! advances the run by the frame's time, recomputes the 180 s prediction from the
+//! present and redraws the figure.
 //! Run: cargo bench --bench app_frame
 
 use std::iter::once;
@@ -233,5 +236,40 @@ fn playback_frames(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(app_frame, drag_frames, playback_frames);
+/// A Live frame at x60 (target 16 ms): the run advances, the prediction is run afresh
+/// over its 180 s horizon, the chart and hull figure rebuilt and drawn, the window
+/// painted. After 30 simulated minutes the session starts again, so that the wake
+/// stays the length of a lesson's exercise.
+fn live_frames(c: &mut Criterion) {
+    let mut group = c.benchmark_group("app frame while conning, 1280x800");
+    group.sample_size(20);
+    let mut harness = harness(View::Live);
+    harness.input_mut().events.push(egui::Event::PointerButton {
+        pos: egui::pos2(300.0, 790.0),
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.step();
+    let window = Window::new(&harness);
+    group.bench_function("live, tanker hard to starboard at x60", |b| {
+        b.iter(|| {
+            let app = harness.state_mut();
+            let stale = app.live().run.as_ref().is_none_or(|r| r.time_s() > 1800.0);
+            if stale {
+                app.restart_live();
+            }
+            if let Some(run) = app.live_mut().run.as_mut() {
+                run.warp = 60.0;
+                run.paused = false;
+                run.order_helm_deg(-35.0);
+            }
+            harness.step();
+            window.paint(&harness);
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(app_frame, drag_frames, playback_frames, live_frames);
 criterion_main!(app_frame);

@@ -190,6 +190,11 @@ impl QuadrantApp {
         &mut self.views.live
     }
 
+    /// A new Live session from the side panel's ship, condition and speed.
+    pub fn restart_live(&mut self) {
+        self.views.live.start(&self.session);
+    }
+
     /// The sensitivity explorer (its sweep and chart).
     pub fn sensitivity(&self) -> &SensitivityView {
         &self.views.sensitivity
