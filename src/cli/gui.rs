@@ -18,7 +18,8 @@ pub struct GuiArgs {
     /// characteristics, sensitivity or trials.
     #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
     view: Option<View>,
-    /// Where the playback's time cursor starts, in seconds (clamped to the run).
+    /// Where the playback's time cursor starts, in seconds (clamped to the run); in the
+    /// Live view, with an orders maneuver, where the con is handed over.
     #[arg(long, value_name = "T", value_parser = parse_time)]
     time: Option<f64>,
     /// Render the first frames, save the window as PNG and exit.
