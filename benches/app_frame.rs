@@ -252,20 +252,32 @@ fn live_frames(c: &mut Criterion) {
     });
     harness.step();
     let window = Window::new(&harness);
+    let frame = |harness: &mut Harness<'static, QuadrantApp>| {
+        let app = harness.state_mut();
+        let stale = app.live().run.as_ref().is_none_or(|r| r.time_s() > 1800.0);
+        if stale {
+            app.restart_live();
+        }
+        if let Some(run) = app.live_mut().run.as_mut() {
+            run.warp = 60.0;
+            run.paused = false;
+            run.order_helm_deg(-35.0);
+        }
+        harness.step();
+    };
     group.bench_function("live, tanker hard to starboard at x60", |b| {
         b.iter(|| {
-            let app = harness.state_mut();
-            let stale = app.live().run.as_ref().is_none_or(|r| r.time_s() > 1800.0);
-            if stale {
-                app.restart_live();
-            }
-            if let Some(run) = app.live_mut().run.as_mut() {
-                run.warp = 60.0;
-                run.paused = false;
-                run.order_helm_deg(-35.0);
-            }
-            harness.step();
+            frame(&mut harness);
             window.paint(&harness);
+        })
+    });
+    // The parts: the egui pass alone (run, prediction, figure drawn into the plot
+    // texture), and the 180 s prediction alone.
+    group.bench_function("live, egui pass only", |b| b.iter(|| frame(&mut harness)));
+    group.bench_function("live, the 180 s prediction only", |b| {
+        b.iter(|| {
+            let run = harness.state().live().run.as_ref();
+            run.map(|r| r.prediction(180.0).map(|h| h.samples.len()).unwrap_or(0))
         })
     });
     group.finish();
