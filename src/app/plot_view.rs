@@ -34,6 +34,9 @@ pub struct PlotView {
     /// A drag moves a time cursor instead of panning: [`Self::show_indexed`] then
     /// reports the pointer while it is dragged as well as when it clicks.
     pub scrubbing: bool,
+    /// The picture changes at every frame (a running live session): draw it fast, as
+    /// during a drag, and fine again once it stands still.
+    pub moving: bool,
 }
 
 impl PlotView {
@@ -129,7 +132,7 @@ impl PlotView {
         let key = (revision, size, self.zoom_revision);
         let changed = self.drawn != Some(key) || self.placed.is_none();
         // A held button is a drag (of a slider or of this plot): draw fast until release.
-        let interacting = ui.input(|i| i.pointer.any_down());
+        let interacting = self.moving || ui.input(|i| i.pointer.any_down());
         if let Some(render_state) = render_state
             && (changed || (self.needs_fine && !interacting))
         {

@@ -366,6 +366,12 @@ impl AppView for LiveView {
             ui.colored_label(egui::Color32::DARK_RED, message);
         }
         let figures = self.build();
+        // While time runs the picture changes at every frame: one sample instead of
+        // 4x MSAA (some 9 ms a frame on lavapipe), sharp again when paused.
+        self.plot.moving = self.run.as_ref().is_some_and(|r| !r.paused);
+        if self.plot.moving {
+            ui.ctx().request_repaint();
+        }
         self.plot.show(ui, ctx.render_state, &figures, self.builds);
     }
 
