@@ -35,8 +35,8 @@ pub struct PlotView {
     /// [`Self::show_indexed`] reports the pointer while it is dragged as well as when
     /// it clicks.
     pub scrubbing: bool,
-    /// The figures change every frame (a playback running): draw fast frames, as
-    /// during a drag, and the fine one once it stops.
+    /// The figures change every frame (a playback playing, a live session running):
+    /// draw fast frames, as during a drag, and the fine one once they stand still.
     pub moving: bool,
 }
 

@@ -18,7 +18,7 @@ use super::session::{BUNDLED_TANKER, Session, SessionError};
 use super::status_bar::StatusBar;
 use super::time_cursor::TimeCursor;
 use super::views::{
-    MonteCarloView, PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views,
+    LiveView, MonteCarloView, PlaybackView, SensitivityView, TrialsView, View, ViewContext, Views,
 };
 use crate::plot::figure::Figure;
 use crate::ship::io::load_ship_file;
@@ -70,11 +70,14 @@ impl QuadrantApp {
             session.wait();
         }
         let screenshot_error = ScreenshotOutcome::default();
-        let views = Views::default();
+        let mut views = Views::default();
         let cursor = TimeCursor {
             time_s: options.time_s.unwrap_or(0.0),
             ..TimeCursor::default()
         };
+        if let Some(time_s) = options.time_s {
+            views.live.start_time_s = Some(time_s);
+        }
         Ok(Self {
             session,
             view: options.view.unwrap_or(View::Trajectory),
@@ -196,6 +199,20 @@ impl QuadrantApp {
         &mut self.cursor
     }
 
+    /// The Live view (its conned run, chart options and message).
+    pub fn live(&self) -> &LiveView {
+        &self.views.live
+    }
+
+    pub fn live_mut(&mut self) -> &mut LiveView {
+        &mut self.views.live
+    }
+
+    /// A new Live session from the side panel's ship, condition and speed.
+    pub fn restart_live(&mut self) {
+        self.views.live.start(&self.session);
+    }
+
     /// The sensitivity explorer (its sweep and chart).
     pub fn sensitivity(&self) -> &SensitivityView {
         &self.views.sensitivity
@@ -268,6 +285,7 @@ impl QuadrantApp {
         ui.horizontal_wrapped(|ui| {
             // Tight enough for every tab on one row of a 1280 px window.
             ui.spacing_mut().item_spacing.x = 3.0;
+            ui.spacing_mut().button_padding.x = 3.0;
             for view in View::ALL {
                 let title = self.views.get(view).title();
                 ui.selectable_value(&mut self.view, view, title);

@@ -14,12 +14,13 @@ pub struct GuiArgs {
     /// The maneuver to start with (default zigzag:20/20).
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: Option<ManeuverArg>,
-    /// The view to open: trajectory, time, playback, forces, crossflow, propulsion,
+    /// The view to open: trajectory, time, playback, live, forces, crossflow, propulsion,
     /// characteristics, sensitivity, montecarlo or trials.
     #[arg(long, value_name = "VIEW", value_parser = |s: &str| s.parse::<View>())]
     view: Option<View>,
     /// Where the time cursor (playback, time histories, trajectory) starts, in seconds
-    /// (clamped to the run).
+    /// (clamped to the run); in the Live view, with an orders maneuver, where the con
+    /// is handed over.
     #[arg(long, value_name = "T", value_parser = parse_time)]
     time: Option<f64>,
     /// Render the first frames, save the window as PNG and exit.

@@ -32,10 +32,7 @@ impl CurvesView {
     }
 
     pub fn propulsion() -> Self {
-        Self::new(
-            "Propeller and rudder",
-            &[FigureName::Fig9, FigureName::Fig10],
-        )
+        Self::new("Propeller, rudder", &[FigureName::Fig9, FigureName::Fig10])
     }
 }
 

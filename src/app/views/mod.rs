@@ -6,6 +6,7 @@ pub mod characteristics;
 mod curves_view;
 mod figures;
 mod forces;
+pub mod live;
 pub mod monte_carlo;
 pub mod playback;
 mod runs_view;
@@ -25,6 +26,7 @@ use crate::plot::figure::Figure;
 pub use characteristics::CharacteristicsView;
 pub use curves_view::CurvesView;
 pub use forces::{ForcesView, HullFigure};
+pub use live::LiveView;
 pub use monte_carlo::MonteCarloView;
 pub use playback::PlaybackView;
 pub use runs_view::RunsView;
@@ -37,6 +39,7 @@ pub enum View {
     Trajectory,
     Time,
     Playback,
+    Live,
     Forces,
     CrossFlow,
     Propulsion,
@@ -47,10 +50,11 @@ pub enum View {
 }
 
 impl View {
-    pub const ALL: [View; 10] = [
+    pub const ALL: [View; 11] = [
         View::Trajectory,
         View::Time,
         View::Playback,
+        View::Live,
         View::Forces,
         View::CrossFlow,
         View::Propulsion,
@@ -66,6 +70,7 @@ impl View {
             View::Trajectory => "trajectory",
             View::Time => "time",
             View::Playback => "playback",
+            View::Live => "live",
             View::Forces => "forces",
             View::CrossFlow => "crossflow",
             View::Propulsion => "propulsion",
@@ -80,7 +85,7 @@ impl View {
 /// A view name the command line does not know.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error(
-    "unknown view `{0}`; valid: trajectory, time, playback, forces, crossflow, propulsion, characteristics, sensitivity, montecarlo, trials"
+    "unknown view `{0}`; valid: trajectory, time, playback, live, forces, crossflow, propulsion, characteristics, sensitivity, montecarlo, trials"
 )]
 pub struct UnknownView(pub String);
 
@@ -150,6 +155,7 @@ pub struct Views {
     pub trajectory: RunsView,
     pub time: RunsView,
     pub playback: PlaybackView,
+    pub live: LiveView,
     pub forces: ForcesView,
     pub cross_flow: CurvesView,
     pub propulsion: CurvesView,
@@ -165,6 +171,7 @@ impl Default for Views {
             trajectory: RunsView::trajectory(),
             time: RunsView::time(),
             playback: PlaybackView::default(),
+            live: LiveView::default(),
             forces: ForcesView::default(),
             cross_flow: CurvesView::cross_flow(),
             propulsion: CurvesView::propulsion(),
@@ -182,6 +189,7 @@ impl Views {
             View::Trajectory => &self.trajectory,
             View::Time => &self.time,
             View::Playback => &self.playback,
+            View::Live => &self.live,
             View::Forces => &self.forces,
             View::CrossFlow => &self.cross_flow,
             View::Propulsion => &self.propulsion,
@@ -197,6 +205,7 @@ impl Views {
             View::Trajectory => &mut self.trajectory,
             View::Time => &mut self.time,
             View::Playback => &mut self.playback,
+            View::Live => &mut self.live,
             View::Forces => &mut self.forces,
             View::CrossFlow => &mut self.cross_flow,
             View::Propulsion => &mut self.propulsion,
@@ -233,9 +242,10 @@ mod tests {
                 "Trajectory",
                 "Time histories",
                 "Playback",
+                "Live",
                 "Hull forces",
                 "Cross flow",
-                "Propeller and rudder",
+                "Propeller, rudder",
                 "Characteristics",
                 "Sensitivity",
                 "Monte Carlo",
