@@ -168,7 +168,8 @@ fn hull_panel(
     let (x, y) = axes(options.head_up, centre, half);
     let mut panel = Panel::new("Forces on the hull", x, y);
     panel.equal_scale = true;
-    panel.legend = LegendPosition::TopRight;
+    // Under the panel, as in the playback: the arrows reach any corner.
+    panel.legend = LegendPosition::Below;
     let units = if options.nondimensional {
         ForceUnits::nondimensional(ship_data, live.approach_speed_m_s())
     } else {
