@@ -11,7 +11,7 @@ pub mod monte_carlo;
 pub mod playback;
 mod runs_view;
 pub mod sensitivity;
-mod study_subject;
+mod study_controls;
 mod trials;
 
 use std::sync::Arc;

@@ -11,7 +11,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
-use super::study_subject::{session_subject, study_context, subject_switch};
+use super::study_controls::{run_controls, session_subject, study_context, subject_switch};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
@@ -274,21 +274,17 @@ impl MonteCarloView {
             let label = ui.label("Seed");
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(label.id);
-            let run = ui
-                .add_enabled(!self.is_running(), egui::Button::new("Run study"))
-                .on_hover_text("draw the ships and simulate each on all cores");
-            if run.clicked() {
+            let (start, cancel) = run_controls(
+                ui,
+                ("Run study", "draw the ships and simulate each on all cores"),
+                self.is_running(),
+                self.worker.progress(()),
+            );
+            if start {
                 self.start(session, Some(ui.ctx()));
             }
-            if self.is_running() && ui.button("Cancel").clicked() {
+            if cancel {
                 self.cancel();
-            }
-            if let Some((done, total)) = self.worker.progress(()) {
-                ui.add(
-                    egui::ProgressBar::new(done as f32 / total.max(1) as f32)
-                        .desired_width(200.0)
-                        .text(format!("{done} of {total} runs")),
-                );
             }
         });
     }

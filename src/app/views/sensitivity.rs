@@ -12,7 +12,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
-use super::study_subject::{session_subject, study_context, subject_switch};
+use super::study_controls::{run_controls, session_subject, study_context, subject_switch};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
@@ -389,21 +389,20 @@ impl SensitivityView {
             );
             ui.checkbox(&mut self.include_dimensions, "main dimensions")
                 .on_hover_text("also sweep L_pp, B, C_B, the drafts, LCB and k_zz");
-            let run = ui
-                .add_enabled(!self.is_running(), egui::Button::new("Run sweep"))
-                .on_hover_text("re-simulate with each coefficient at -p % and +p %");
-            if run.clicked() {
+            let (start, cancel) = run_controls(
+                ui,
+                (
+                    "Run sweep",
+                    "re-simulate with each coefficient at -p % and +p %",
+                ),
+                self.is_running(),
+                self.worker.progress(()),
+            );
+            if start {
                 self.start(session, Some(ui.ctx()));
             }
-            if self.is_running() && ui.button("Cancel").clicked() {
+            if cancel {
                 self.cancel();
-            }
-            if let Some((done, total)) = self.worker.progress(()) {
-                ui.add(
-                    egui::ProgressBar::new(done as f32 / total.max(1) as f32)
-                        .desired_width(220.0)
-                        .text(format!("{done} of {total} runs")),
-                );
             }
         });
         ui.horizontal(|ui| {

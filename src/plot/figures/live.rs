@@ -7,10 +7,11 @@
 use glam::{DAffine2, DVec2};
 
 use crate::live::LiveRun;
-use crate::playback::{Instant, Mechanism, force_arrows};
+use crate::playback::{Instant, Mechanism};
 use crate::plot::figure::{Arrow, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::figures::HullOutline;
-use crate::plot::figures::playback::forces::{self, ForceScale, ForceUnits};
+use crate::plot::figures::playback::forces::{ForceScale, ForceUnits};
+use crate::plot::figures::playback::on_ship::{ForcePicture, draw_on_ship};
 use crate::plot::figures::playback::{LONGEST_ARROW_LENGTHS, VIEW_HALF_LENGTHS, ship};
 use crate::plot::figures::style;
 use crate::simulation::history::History;
@@ -183,36 +184,13 @@ fn hull_panel(
         style::RunStyle::Series.color(0).with_alpha(90),
         style::RunStyle::Series.color(0),
     ));
-    panel.series.push(ship::rudder_series(
-        ship_data.rudder.x_r_m,
-        length_m,
-        instant.rudder_angle_rad,
-        &frame,
-    ));
-    let (velocity, speed) = ship::velocity_arrow(&instant.state, &frame);
-    panel.arrows.push(velocity);
-    panel.labels.push(speed);
-    let arrows = force_arrows(&instant.forces, &options.shown, length_m);
-    let drawing = forces::draw_arrows(&arrows, &frame, scale, length_m, units);
-    panel.arrows.extend(drawing.arrows);
-    panel.series.extend(drawing.series);
-    panel.labels.extend(drawing.labels);
-    if let Some((marker, label)) = ship::pivot_marker(instant, length_m, &frame) {
-        panel.shapes.push(marker);
-        panel.labels.push(label);
-    }
-    panel.arrows.push(forces::scale_bar(
+    let picture = ForcePicture {
         scale,
-        [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
         units,
-    ));
-    for arrow in &arrows {
-        panel.series.push(Series {
-            label: format!("{}: {}", arrow.title(), units.write(arrow.force)),
-            points: Vec::new(),
-            style: forces::arrow_style(arrow.mechanism),
-        });
-    }
+        shown: &options.shown,
+        scale_bar_at: [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+    };
+    draw_on_ship(&mut panel, ship_data, instant, &frame, &picture);
     panel
 }
 

@@ -9,14 +9,16 @@
 //! figures, so the window and the exported frames are the same picture.
 
 pub mod forces;
+pub mod on_ship;
 pub mod ship;
 
 use crate::model::ship::Ship;
-use crate::playback::{Instant, Mechanism, Readout, force_arrows, instant_at};
+use crate::playback::{Instant, Mechanism, Readout, instant_at};
 use crate::plot::figure::{Axis, Figure, LegendPosition, Panel, Series};
 use crate::plot::figures::cursor::cursor_marker;
 use crate::plot::figures::{HullOutline, LabelledRun, force_history, style};
 use crate::simulation::history::History;
+use on_ship::{ForcePicture, draw_on_ship};
 
 pub use forces::{ForceScale, ForceUnits};
 
@@ -109,38 +111,14 @@ fn ship_panel(
         run.style.color(0).with_alpha(90),
         run.style.color(0),
     ));
-    panel.series.push(ship::rudder_series(
-        ship.rudder.x_r_m,
-        length_m,
-        instant.rudder_angle_rad,
-        &frame,
-    ));
-    let (velocity, speed) = ship::velocity_arrow(&instant.state, &frame);
-    panel.arrows.push(velocity);
-    panel.labels.push(speed);
     let scale = ForceScale::for_run(&run.run.history, LONGEST_ARROW_LENGTHS * length_m);
-    let arrows = force_arrows(&instant.forces, &options.shown, length_m);
-    let drawing = forces::draw_arrows(&arrows, &frame, &scale, length_m, units);
-    panel.arrows.extend(drawing.arrows);
-    panel.series.extend(drawing.series);
-    panel.labels.extend(drawing.labels);
-    if let Some((marker, label)) = ship::pivot_marker(instant, length_m, &frame) {
-        panel.shapes.push(marker);
-        panel.labels.push(label);
-    }
-    panel.arrows.push(forces::scale_bar(
-        &scale,
-        [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+    let picture = ForcePicture {
+        scale: &scale,
         units,
-    ));
-    // The legend: each arrow's colour with its X, Y, N (no points: nothing drawn).
-    for arrow in &arrows {
-        panel.series.push(Series {
-            label: format!("{}: {}", arrow.title(), units.write(arrow.force)),
-            points: Vec::new(),
-            style: forces::arrow_style(arrow.mechanism),
-        });
-    }
+        shown: &options.shown,
+        scale_bar_at: [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+    };
+    draw_on_ship(&mut panel, ship, instant, &frame, &picture);
     panel
 }
 

@@ -1,6 +1,7 @@
-//! What the study views (sensitivity, Monte Carlo) run on each ship they make: the
-//! session's maneuver, or the MSC.137 trials, whose characteristics are the criteria's
-//! margins ([`crate::study`]).
+//! What the study views (sensitivity, Monte Carlo) share: the subject they run on each
+//! ship they make (the session's maneuver, or the MSC.137 trials, whose characteristics
+//! are the criteria's margins, [`crate::study`]), and the row that runs, cancels and
+//! shows the progress of a study.
 
 use eframe::egui;
 
@@ -39,4 +40,28 @@ pub fn subject_switch(ui: &mut egui::Ui, trials: &mut bool) {
     ui.checkbox(trials, "MSC.137 trials").on_hover_text(
         "study the criteria's margins (limit - value, positive passes) of the standard trials at the approach speed instead of the maneuver's characteristics",
     );
+}
+
+/// The run row's buttons: "Run …" while idle, "Cancel" while running, then the
+/// progress of `done` of `total` runs. Returns (start, cancel) as clicked.
+pub fn run_controls(
+    ui: &mut egui::Ui,
+    run: (&str, &str),
+    running: bool,
+    progress: Option<(usize, usize)>,
+) -> (bool, bool) {
+    let (label, hover) = run;
+    let start = ui
+        .add_enabled(!running, egui::Button::new(label))
+        .on_hover_text(hover)
+        .clicked();
+    let cancel = running && ui.button("Cancel").clicked();
+    if let Some((done, total)) = progress {
+        ui.add(
+            egui::ProgressBar::new(done as f32 / total.max(1) as f32)
+                .desired_width(210.0)
+                .text(format!("{done} of {total} runs")),
+        );
+    }
+    (start, cancel)
 }
