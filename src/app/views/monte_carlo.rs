@@ -11,7 +11,9 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
-use super::study_controls::{run_controls, session_subject, study_context, subject_switch};
+use super::study_controls::{
+    cancel_and_progress, run_button, session_subject, study_context, subject_switch,
+};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
@@ -274,16 +276,15 @@ impl MonteCarloView {
             let label = ui.label("Seed");
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(label.id);
-            let (start, cancel) = run_controls(
+            if run_button(
                 ui,
                 ("Run study", "draw the ships and simulate each on all cores"),
                 self.is_running(),
-                self.worker.progress(()),
-            );
-            if start {
+            ) {
                 self.start(session, Some(ui.ctx()));
             }
-            if cancel {
+            // After a start, so that its Cancel shows in the same frame.
+            if cancel_and_progress(ui, self.is_running(), self.worker.progress(())) {
                 self.cancel();
             }
         });

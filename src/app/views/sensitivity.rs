@@ -12,7 +12,9 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::figures::edited_caption;
-use super::study_controls::{run_controls, session_subject, study_context, subject_switch};
+use super::study_controls::{
+    cancel_and_progress, run_button, session_subject, study_context, subject_switch,
+};
 use super::{AppView, ViewContext};
 use crate::app::background::{Background, WorkerFailed, repaint};
 use crate::app::plot_view::PlotView;
@@ -389,19 +391,12 @@ impl SensitivityView {
             );
             ui.checkbox(&mut self.include_dimensions, "main dimensions")
                 .on_hover_text("also sweep L_pp, B, C_B, the drafts, LCB and k_zz");
-            let (start, cancel) = run_controls(
-                ui,
-                (
-                    "Run sweep",
-                    "re-simulate with each coefficient at -p % and +p %",
-                ),
-                self.is_running(),
-                self.worker.progress(()),
-            );
-            if start {
+            let hover = "re-simulate with each coefficient at -p % and +p %";
+            if run_button(ui, ("Run sweep", hover), self.is_running()) {
                 self.start(session, Some(ui.ctx()));
             }
-            if cancel {
+            // After a start, so that its Cancel shows in the same frame.
+            if cancel_and_progress(ui, self.is_running(), self.worker.progress(())) {
                 self.cancel();
             }
         });

@@ -42,19 +42,20 @@ pub fn subject_switch(ui: &mut egui::Ui, trials: &mut bool) {
     );
 }
 
-/// The run row's buttons: "Run …" while idle, "Cancel" while running, then the
-/// progress of `done` of `total` runs. Returns (start, cancel) as clicked.
-pub fn run_controls(
+/// The run row's button, enabled while no study runs; true when clicked.
+pub fn run_button(ui: &mut egui::Ui, (label, hover): (&str, &str), running: bool) -> bool {
+    ui.add_enabled(!running, egui::Button::new(label))
+        .on_hover_text(hover)
+        .clicked()
+}
+
+/// While a study runs: its Cancel button (true when clicked) and the progress of
+/// `done` of `total` runs.
+pub fn cancel_and_progress(
     ui: &mut egui::Ui,
-    run: (&str, &str),
     running: bool,
     progress: Option<(usize, usize)>,
-) -> (bool, bool) {
-    let (label, hover) = run;
-    let start = ui
-        .add_enabled(!running, egui::Button::new(label))
-        .on_hover_text(hover)
-        .clicked();
+) -> bool {
     let cancel = running && ui.button("Cancel").clicked();
     if let Some((done, total)) = progress {
         ui.add(
@@ -63,5 +64,5 @@ pub fn run_controls(
                 .text(format!("{done} of {total} runs")),
         );
     }
-    (start, cancel)
+    cancel
 }
