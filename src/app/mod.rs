@@ -3,6 +3,7 @@
 
 mod background;
 pub mod cursor_controls;
+mod egui_painter;
 mod export;
 mod export_menu;
 mod paint_callbacks;

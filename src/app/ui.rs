@@ -9,6 +9,7 @@ use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
 use super::GuiOptions;
+use super::egui_painter;
 use super::export::{ExportError, ExportFormat};
 use super::export_menu::{ExportMenu, export_history_csv, export_view};
 use super::paint_callbacks::{self, Backdrop};
@@ -121,6 +122,7 @@ impl QuadrantApp {
         self.render_state = cc.wgpu_render_state.clone();
         if let Some(render_state) = &self.render_state {
             paint_callbacks::install(render_state, self.window_samples);
+            egui_painter::install(&cc.egui_ctx, render_state, self.window_samples);
         }
         if let Ok(mut guard) = self.context.lock() {
             *guard = Some(cc.egui_ctx.clone());

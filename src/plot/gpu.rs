@@ -277,7 +277,7 @@ fn drawable_index_count(mesh: &Mesh) -> u32 {
 
 /// Writes `data` into `buffer`, replacing the buffer by a bigger one when it is missing
 /// or too small. Empty data leaves the buffer as it is, for reuse.
-fn write_or_grow(
+pub(crate) fn write_or_grow(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     buffer: &mut Option<wgpu::Buffer>,
