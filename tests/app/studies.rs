@@ -3,12 +3,6 @@
 //! and the Monte Carlo view (a small study's percentiles are the core's for the same
 //! seed; Cancel stops a large one).
 
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    reason = "test code: a panic is the test failing"
-)]
-
 use std::sync::atomic::AtomicBool;
 
 use egui_kittest::kittest::Queryable;
@@ -18,9 +12,7 @@ use quadrant::app::views::sensitivity::Chart;
 use quadrant::characteristics::Characteristic;
 use quadrant::monte_carlo::monte_carlo;
 
-#[path = "common/app_harness.rs"]
-mod app_harness;
-use app_harness::{click_at, harness};
+use super::app_harness::{click_at, harness};
 
 #[test]
 fn a_click_on_a_heat_map_cell_shows_its_tornado_and_selects_its_coefficient() {

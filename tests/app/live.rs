@@ -2,12 +2,6 @@
 //! and the telegraph, the executed rudder follows at the steering gear's rate, and
 //! space pauses the run.
 
-#![allow(
-    clippy::unwrap_used,
-    clippy::expect_used,
-    reason = "test code: a panic is the test failing"
-)]
-
 use eframe::egui::{Key, Modifiers};
 use egui_kittest::Harness;
 use quadrant::app::views::View;

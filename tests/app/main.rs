@@ -1,6 +1,8 @@
 //! The app driven headlessly with egui_kittest on the CPU renderer (lavapipe): live
 //! re-simulation against the ghost, reset, export, and a snapshot of the main window.
 //! `UPDATE_SNAPSHOTS=1 cargo test --test app` re-blesses the window's golden image.
+//! The Live view's tests are in `live.rs`, the study views' in `studies.rs`: one test
+//! crate, so that the app is linked once.
 
 #![allow(
     clippy::unwrap_used,
@@ -14,8 +16,10 @@ use quadrant::app::views::View;
 use quadrant::app::{ExportFormat, QuadrantApp};
 use quadrant::characteristics::{Characteristic, Characteristics};
 
-#[path = "common/app_harness.rs"]
+#[path = "../common/app_harness.rs"]
 mod app_harness;
+mod live;
+mod studies;
 use app_harness::{click_at, harness};
 
 fn tactical_diameter(run: Option<&quadrant::maneuver::ManeuverRun>) -> f64 {
