@@ -2,8 +2,10 @@
 //! and the telegraph, the executed rudder follows at the steering gear's rate, and
 //! space pauses the run.
 
+use eframe::egui::accesskit::Role;
 use eframe::egui::{Key, Modifiers};
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use quadrant::app::views::View;
 use quadrant::app::{GuiOptions, QuadrantApp};
 use quadrant::machinery::telegraph::Notch;
@@ -28,6 +30,8 @@ fn harness() -> Harness<'static, QuadrantApp> {
     harness.run_steps(2);
     harness
 }
+
+use super::app_harness::click_at;
 
 fn press(harness: &mut Harness<'static, QuadrantApp>, key: Key) {
     harness.key_press(key);
@@ -109,4 +113,48 @@ fn keys_move_the_helm_and_the_telegraph_and_the_rudder_follows_at_the_gear_rate(
     let run = harness.state().live().run.as_ref().unwrap();
     assert!(run.paused);
     assert_eq!(run.time_s(), paused_at);
+}
+
+/// The helm after a frame.
+fn ordered_helm_deg(harness: &Harness<'static, QuadrantApp>) -> f64 {
+    harness
+        .state()
+        .live()
+        .run
+        .as_ref()
+        .unwrap()
+        .ordered_helm_deg()
+}
+
+#[test]
+fn the_keys_stay_the_bridges_after_a_click_on_the_wheel_or_the_telegraph() {
+    let mut harness = harness();
+    // A click on the wheel's slider orders the helm where it lands; the arrows then
+    // still move the helm 5 deg a press, not the slider by its 1 deg step.
+    let wheel = harness
+        .get_by_role_and_label(Role::Slider, "helm (deg, + port)")
+        .rect();
+    click_at(&mut harness, wheel.center());
+    eprintln!(
+        "FOCUS {:?} helm {}",
+        harness.ctx.memory(|m| m.focused()),
+        ordered_helm_deg(&harness)
+    );
+    let clicked = ordered_helm_deg(&harness);
+    press(&mut harness, Key::ArrowRight);
+    assert_eq!(ordered_helm_deg(&harness), clicked - 5.0);
+    // A click on a notch rings it; the arrows then still ring one notch a press.
+    let notch = harness.get_by_label("slow ahead").rect();
+    click_at(&mut harness, notch.center());
+    assert_eq!(
+        harness.state().live().run.as_ref().unwrap().notch(),
+        Some(Notch::SlowAhead)
+    );
+    press(&mut harness, Key::ArrowUp);
+    assert_eq!(
+        harness.state().live().run.as_ref().unwrap().notch(),
+        Some(Notch::HalfAhead)
+    );
+    press(&mut harness, Key::ArrowLeft);
+    assert_eq!(ordered_helm_deg(&harness), clicked);
 }
