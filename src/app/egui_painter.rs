@@ -26,6 +26,7 @@ use eframe::egui::{self, ClippedPrimitive, FullOutput, Rect, TextureId, epaint};
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
+use super::paint_callbacks::sampled_texture_layout;
 use crate::plot::gpu::write_or_grow;
 
 const SHADER: &str = include_str!("../../shaders/egui_meshes.wgsl");
@@ -325,27 +326,7 @@ impl PainterResources {
                 count: None,
             }],
         });
-        let texture_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("egui meshes texture"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
-        });
+        let texture_layout = sampled_texture_layout(device, "egui meshes texture");
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("egui meshes"),
             bind_group_layouts: &[Some(&screen_layout), Some(&texture_layout)],

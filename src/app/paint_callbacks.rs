@@ -37,14 +37,11 @@ struct PaintResources {
     textures: HashMap<u64, wgpu::BindGroup>,
 }
 
-/// Makes the window able to run the app's callbacks. `sample_count` is the
-/// multisampling egui's renderer was created with (wgpu rejects a pipeline that does
-/// not match the pass).
-pub fn install(render_state: &RenderState, sample_count: u32) {
-    let device = &render_state.device;
-    let samples = sample_count.max(1);
-    let blit_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-        label: Some("plot blit layout"),
+/// A bind group layout of one filterable 2D texture (binding 0) and its sampler
+/// (binding 1), read by a fragment shader.
+pub fn sampled_texture_layout(device: &wgpu::Device, label: &str) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
         entries: &[
             wgpu::BindGroupLayoutEntry {
                 binding: 0,
@@ -63,7 +60,16 @@ pub fn install(render_state: &RenderState, sample_count: u32) {
                 count: None,
             },
         ],
-    });
+    })
+}
+
+/// Makes the window able to run the app's callbacks. `sample_count` is the
+/// multisampling egui's renderer was created with (wgpu rejects a pipeline that does
+/// not match the pass).
+pub fn install(render_state: &RenderState, sample_count: u32) {
+    let device = &render_state.device;
+    let samples = sample_count.max(1);
+    let blit_layout = sampled_texture_layout(device, "plot blit layout");
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some("plot blit pipeline layout"),
         bind_group_layouts: &[Some(&blit_layout)],
