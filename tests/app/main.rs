@@ -576,3 +576,58 @@ fn the_time_histories_and_trajectory_share_the_playback_cursor() {
     harness.run_steps(2);
     assert_eq!(harness.state().cursor().time_s, t);
 }
+
+#[test]
+fn the_time_histories_show_each_mechanisms_forces_and_follow_an_edit() {
+    let mut harness = harness("zigzag:20/20", View::Time);
+    harness
+        .get_by_role_and_label(Role::CheckBox, "forces")
+        .click();
+    harness.run();
+    let t = harness.state().cursor().time_s;
+    let figures = harness.state_mut().current_figures();
+    let titles: Vec<&str> = figures[0].panels.iter().map(|p| p.title.as_str()).collect();
+    // Rows X, Y, N; a column for the edited run and one for the file values.
+    assert_eq!(figures[0].columns, 2);
+    assert_eq!(titles.len(), 6);
+    for (title, prefix) in titles.iter().zip([
+        "Surge force: zigzag",
+        "Surge force: file values",
+        "Sway force: zigzag",
+        "Sway force: file values",
+        "Yaw moment: zigzag",
+        "Yaw moment: file values",
+    ]) {
+        assert!(title.starts_with(prefix), "{title}");
+    }
+    // Each panel has the six mechanisms, the total and the cursor's line at t.
+    for panel in &figures[0].panels {
+        assert_eq!(panel.series.len(), 8, "{}", panel.title);
+        let line = panel.series.last().unwrap();
+        assert_eq!((line.points[0][0], line.points[1][0]), (t, t));
+    }
+    // Doubling k_LR re-simulates: the edited run's rudder side force grows at its
+    // peak, the file values' column stays as it was.
+    let rudder_y_peak = |figures: &[quadrant::plot::figure::Figure], panel: usize| {
+        let rudder = &figures[0].panels[panel].series[5];
+        assert_eq!(
+            rudder.label.as_str(),
+            if panel == 0 { "Rudder" } else { "" }
+        );
+        rudder.points.iter().map(|p| p[1].abs()).fold(0.0, f64::max)
+    };
+    let (edited_before, file_before) = (rudder_y_peak(&figures, 2), rudder_y_peak(&figures, 3));
+    let app = harness.state_mut();
+    let k_lr = index_of(app, "rudder.k_LR");
+    let value = app.session.coefficients[k_lr].get(&app.session.file);
+    app.session.set_coefficient(k_lr, 2.0 * value);
+    app.session.wait();
+    harness.run();
+    let figures = harness.state_mut().current_figures();
+    let (edited_after, file_after) = (rudder_y_peak(&figures, 2), rudder_y_peak(&figures, 3));
+    assert_eq!(file_after, file_before);
+    assert!(
+        edited_after > 1.2 * edited_before,
+        "rudder Y peak {edited_before} -> {edited_after} MN"
+    );
+}

@@ -1,7 +1,8 @@
 //! The views of the session's runs drawn as one figure each: the trajectory (the
 //! edited run's track with the hull's outlines) and the time histories (rudder,
-//! heading, yaw rate, speed, drift and shaft rate against time), the file's values as
-//! a ghost behind the edited run. Both show the run's time cursor, shared with the
+//! heading, yaw rate, speed, drift and shaft rate against time, or with "forces" the
+//! X, Y and N of each mechanism and their total), the file's values as a ghost behind
+//! the edited run (a column of its own for the forces). Both show the run's time cursor, shared with the
 //! playback view: a line in every time plot, the hull in red on the track; a click or drag in
 //! a time plot moves it (a right-button drag pans there).
 
@@ -26,6 +27,8 @@ pub struct RunsView {
     pub whole_run: bool,
     /// Show the time cursor and its controls.
     pub show_cursor: bool,
+    /// The time histories of the forces (X, Y, N by mechanism) instead of the motion.
+    pub forces: bool,
     /// The cursor's time when the view was last shown (what it exports).
     time_s: f64,
 }
@@ -38,6 +41,7 @@ impl RunsView {
             plot: CachedPlot::default(),
             whole_run: false,
             show_cursor: true,
+            forces: false,
             time_s: 0.0,
         }
     }
@@ -54,7 +58,9 @@ impl RunsView {
     fn figure(name: FigureName, whole_run: bool, session: &Session, time_s: Option<f64>) -> Figure {
         let mut figure = runs_figure(name, session, extent(whole_run));
         match (time_s, name) {
-            (Some(t), FigureName::Timeseries) => mark_time_histories(&mut figure, t),
+            (Some(t), FigureName::Timeseries | FigureName::ForceHistory) => {
+                mark_time_histories(&mut figure, t);
+            }
             (Some(t), _) => {
                 if let Some(run) = session.run(RunIdentity::Edited) {
                     let outline = HullOutline::of_ship(&edited_ship(session));
@@ -64,6 +70,14 @@ impl RunsView {
             (None, _) => {}
         }
         figure
+    }
+
+    /// The figure shown: the view's own, or the forces' in place of the motion's.
+    fn shown(&self) -> FigureName {
+        match self.figure {
+            FigureName::Timeseries if self.forces => FigureName::ForceHistory,
+            name => name,
+        }
     }
 }
 
@@ -94,8 +108,8 @@ impl AppView for RunsView {
 
     fn figures(&mut self, session: &Session) -> Arc<Vec<Figure>> {
         let time_s = self.show_cursor.then_some(self.time_s);
-        let setting = (self.whole_run, time_s.map(f64::to_bits));
-        let (name, whole_run) = (self.figure, self.whole_run);
+        let (name, whole_run) = (self.shown(), self.whole_run);
+        let setting = (whole_run, time_s.map(f64::to_bits), name);
         self.plot.figures_for(session, setting, || {
             vec![Self::figure(name, whole_run, session, time_s)]
         })
@@ -103,6 +117,11 @@ impl AppView for RunsView {
 
     fn toolbar(&mut self, ui: &mut egui::Ui) {
         whole_run_switch(ui, &mut self.whole_run);
+        if self.figure == FigureName::Timeseries {
+            ui.checkbox(&mut self.forces, "forces").on_hover_text(
+                "X, Y and N of each mechanism and their total against time, for the edited run and the file values",
+            );
+        }
         ui.checkbox(&mut self.show_cursor, "cursor")
             .on_hover_text("The time cursor, shared with the playback view: space plays, the arrows step; click or drag in a time plot to move it");
     }
