@@ -1,11 +1,12 @@
 //! Speed of the core: one force evaluation, a 600 s zigzag, a turning circle to steady
-//! state, and the whole validation set. Run: cargo bench --bench simulation
+//! state, the whole validation set, and parsing orders files of 1000 and 10 000 orders
+//! (linear in their length). Run: cargo bench --bench simulation
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use quadrant::condition::Condition;
-use quadrant::maneuver::{Maneuver, RunSetup, simulate};
+use quadrant::maneuver::{Maneuver, OrderSchedule, RunSetup, simulate};
 use quadrant::model::Velocity;
 use quadrant::model::forces::{ForceInputs, evaluate};
 use quadrant::model::ship::{Scale, Ship};
@@ -55,6 +56,23 @@ fn benches(c: &mut Criterion) {
     group.bench_function("Tables 4 and 5", |b| {
         b.iter(|| validate(&ship, &ReferenceTables::default()))
     });
+    group.finish();
+
+    let mut group = c.benchmark_group("orders file");
+    group.sample_size(10);
+    for count in [1000, 10_000] {
+        let mut text = String::from("duration_s = 90000.0\n");
+        for i in 0..count {
+            let helm = if i % 2 == 0 { 10.0 } else { -10.0 };
+            text.push_str(&format!(
+                "[[order]]\ntime_s = {}.0\nhelm_deg = {helm:?}\n",
+                5 * i
+            ));
+        }
+        group.bench_function(format!("{count} orders"), |b| {
+            b.iter(|| OrderSchedule::parse(black_box(&text), "orders.toml"))
+        });
+    }
     group.finish();
 }
 

@@ -12,18 +12,54 @@ use tempfile::NamedTempFile;
 /// systems. An existing target keeps its permissions. An error says what went
 /// wrong without naming the temporary file, which the user never asked for.
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = parent_dir(path);
-    let mut tmp = NamedTempFile::new_in(dir).map_err(without_path)?;
-    tmp.write_all(bytes).map_err(without_path)?;
-    match std::fs::metadata(path) {
-        Ok(meta) => tmp.as_file().set_permissions(meta.permissions()),
-        Err(_) => set_new_file_permissions(tmp.as_file()),
+    Staged::new(path, bytes)?.commit()
+}
+
+/// A replacement written and synced beside its target but not yet renamed over it:
+/// a command with several outputs stages them all and commits them only when every
+/// one was staged, so a failure leaves each existing file as it was. Dropped
+/// uncommitted, the temporary file is removed.
+pub struct Staged {
+    tmp: NamedTempFile,
+    path: std::path::PathBuf,
+}
+
+impl Staged {
+    /// Writes `bytes` to a temporary file in the directory of `path`, with the
+    /// permissions of an existing target, and syncs it.
+    pub fn new(path: &Path, bytes: &[u8]) -> std::io::Result<Self> {
+        let dir = parent_dir(path);
+        let mut tmp = NamedTempFile::new_in(dir).map_err(without_path)?;
+        tmp.write_all(bytes).map_err(without_path)?;
+        match std::fs::metadata(path) {
+            Ok(meta) => tmp.as_file().set_permissions(meta.permissions()),
+            Err(_) => set_new_file_permissions(tmp.as_file()),
+        }
+        .map_err(without_path)?;
+        tmp.as_file().sync_all().map_err(without_path)?;
+        Ok(Self {
+            tmp,
+            path: path.to_path_buf(),
+        })
     }
-    .map_err(without_path)?;
-    tmp.as_file().sync_all().map_err(without_path)?;
-    tmp.persist(path).map_err(|e| without_path(e.error))?;
-    sync_dir(dir);
-    Ok(())
+
+    /// Renames the staged file over its target.
+    pub fn commit(self) -> std::io::Result<()> {
+        let dir = parent_dir(&self.path).to_path_buf();
+        self.tmp
+            .persist(&self.path)
+            .map_err(|e| without_path(e.error))?;
+        sync_dir(&dir);
+        Ok(())
+    }
+}
+
+/// Whether a file could be created in the directory of `path`: a temporary file is
+/// made there and removed at once.
+pub fn check_creatable(path: &Path) -> std::io::Result<()> {
+    NamedTempFile::new_in(parent_dir(path))
+        .map(drop)
+        .map_err(without_path)
 }
 
 /// The error without the temporary file's path that `tempfile` appends to its
@@ -113,6 +149,28 @@ mod tests {
         write_atomically(&path, b"second")?;
         assert_eq!(std::fs::read(&path)?, b"second");
         // Only the target remains: no temporary files left behind.
+        assert_eq!(std::fs::read_dir(dir.path())?.count(), 1);
+        Ok(())
+    }
+
+    #[test]
+    fn a_staged_file_changes_nothing_until_committed() -> std::io::Result<()> {
+        let dir = tempfile::tempdir()?;
+        let path = dir.path().join("out.txt");
+        std::fs::write(&path, b"old")?;
+        let staged = Staged::new(&path, b"new")?;
+        assert_eq!(std::fs::read(&path)?, b"old");
+        drop(staged);
+        assert_eq!(std::fs::read(&path)?, b"old");
+        assert_eq!(
+            std::fs::read_dir(dir.path())?.count(),
+            1,
+            "temporary file left"
+        );
+        Staged::new(&path, b"new")?.commit()?;
+        assert_eq!(std::fs::read(&path)?, b"new");
+        check_creatable(&path)?;
+        assert!(check_creatable(&dir.path().join("none/x.txt")).is_err());
         assert_eq!(std::fs::read_dir(dir.path())?.count(), 1);
         Ok(())
     }

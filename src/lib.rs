@@ -8,6 +8,7 @@
 pub mod app;
 pub mod atomic_write;
 pub mod body_frame;
+pub mod bounded_read;
 pub mod characteristics;
 pub mod coefficients;
 pub mod condition;

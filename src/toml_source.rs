@@ -49,6 +49,52 @@ pub fn line_of_offset(text: &str, byte_offset: usize) -> usize {
         .count()
 }
 
+/// The start of every line of a text, for many offset-to-line lookups at O(log n)
+/// each where [`line_of_offset`] counts from the start every time.
+#[derive(Debug, Clone)]
+pub struct LineIndex {
+    starts: Vec<usize>,
+}
+
+impl LineIndex {
+    pub fn new(text: &str) -> Self {
+        let starts = std::iter::once(0)
+            .chain(
+                text.bytes()
+                    .enumerate()
+                    .filter(|(_, b)| *b == b'\n')
+                    .map(|(i, _)| i + 1),
+            )
+            .collect();
+        Self { starts }
+    }
+
+    /// 1-based line of a byte offset, as [`line_of_offset`] gives it.
+    pub fn line_of(&self, byte_offset: usize) -> usize {
+        // The number of line starts at or before the offset (the first is 0).
+        self.starts
+            .partition_point(|&start| start <= byte_offset)
+            .max(1)
+    }
+}
+
+/// The line of each element of the top-level array `key` (e.g. each `[[order]]`),
+/// from one parse of the text: a file of many orders is located in linear time.
+/// Empty when the text does not parse or holds no such array.
+pub fn lines_of_array_elements(text: &str, key: &str) -> Vec<usize> {
+    let Ok(root) = DeTable::parse(text) else {
+        return Vec::new();
+    };
+    let index = LineIndex::new(text);
+    match root.get_ref().get(key).map(Spanned::get_ref) {
+        Some(DeValue::Array(array)) => array
+            .iter()
+            .map(|item| index.line_of(item.span().start))
+            .collect(),
+        _ => Vec::new(),
+    }
+}
+
 /// Line of a dotted key path such as `["rudder", "table", "C_DR0"]`, or of
 /// element `index` of the array found there. `None` when the text does not
 /// parse or the path does not exist.
@@ -124,7 +170,7 @@ fn schema_error(
     root: &DeTable<'_>,
     error: &toml::de::Error,
 ) -> LocatedError {
-    let raw = error.message();
+    let raw = &without_type_names(error.message());
     let Some(span) = error.span() else {
         return LocatedError {
             origin: origin.to_owned(),
@@ -174,6 +220,29 @@ fn schema_error(
         field: dotted(&field),
         message: format!("in {where_}: {message}"),
     }
+}
+
+/// serde's "expected struct TelegraphNotchesFile" in the reader's words, "expected a
+/// table": the schema's Rust type names mean nothing in a file.
+fn without_type_names(message: &str) -> String {
+    const MARK: &str = "expected struct ";
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find(MARK) {
+        let name = &rest[at + MARK.len()..];
+        let name_len = name
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .unwrap_or(name.len());
+        out.push_str(&rest[..at]);
+        out.push_str(if name_len == 0 {
+            MARK
+        } else {
+            "expected a table"
+        });
+        rest = &name[name_len..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The text between `prefix` and the next backtick, if `message` starts with `prefix`.
@@ -316,6 +385,44 @@ time_s = 1.0
 [[legs]]
 time_s = 2.0
 ";
+
+    #[test]
+    fn type_names_become_words() {
+        assert_eq!(
+            without_type_names("invalid type: integer `3`, expected struct TelegraphNotchesFile"),
+            "invalid type: integer `3`, expected a table"
+        );
+        assert_eq!(without_type_names("a struct here"), "a struct here");
+        assert_eq!(without_type_names("expected struct "), "expected struct ");
+    }
+
+    #[test]
+    fn the_line_index_agrees_with_counting() {
+        for text in ["", "a", "a\nb\nc", "a\n\nb\n", "\n\n", "é\nx\n"] {
+            let index = LineIndex::new(text);
+            for offset in 0..=text.len() + 2 {
+                assert_eq!(
+                    index.line_of(offset),
+                    line_of_offset(text, offset),
+                    "{text:?} at {offset}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn array_elements_are_located_in_one_pass() {
+        assert_eq!(lines_of_array_elements(DOC, "legs"), vec![15, 18]);
+        assert_eq!(
+            lines_of_array_elements(DOC, "legs"),
+            (0..2)
+                .map(|i| line_of_path(DOC, &[Segment::Key("legs"), Segment::Index(i)]))
+                .collect::<Option<Vec<_>>>()
+                .unwrap_or_default()
+        );
+        assert!(lines_of_array_elements(DOC, "rudder").is_empty());
+        assert!(lines_of_array_elements("= broken", "legs").is_empty());
+    }
 
     #[test]
     fn offsets_map_to_lines() {

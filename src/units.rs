@@ -37,9 +37,30 @@ pub fn sign_or_plus(value: f64) -> f64 {
     if value < 0.0 { -1.0 } else { 1.0 }
 }
 
+/// A number as a message shows it: as Rust writes it from 1e-4 to 1e15, in exponent
+/// form beyond (`1e300`, not 301 digits).
+pub fn number_text(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 || !value.is_finite() || (1e-4..1e15).contains(&magnitude) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        assert_eq!(number_text(1e300), "1e300");
+        assert_eq!(number_text(-2.5e-7), "-2.5e-7");
+        assert_eq!(number_text(100_000.0), "100000");
+        assert_eq!(number_text(0.25), "0.25");
+        assert_eq!(number_text(0.0), "0");
+        assert_eq!(number_text(f64::INFINITY), "inf");
+    }
 
     #[test]
     fn knots_round_trip() {

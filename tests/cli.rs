@@ -684,3 +684,394 @@ fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
     );
     assert_one_line_error(&["trials", "--speed-kn", "0"], "speed above 0 kn");
 }
+
+// Issue 23: sizes bounded, outputs checked before the work, nothing clobbered.
+
+#[test]
+fn ship_and_orders_files_are_refused_above_their_size_unread() {
+    let dir = tempfile::tempdir().unwrap();
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, " ".repeat((1 << 20) + 1)).unwrap();
+    let line = cli_support::quick_one_line_error(
+        &[
+            "run",
+            "--ship",
+            "big.toml",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+        ],
+        dir.path(),
+        30,
+        "big.toml: cannot read ship file: larger than 1 MiB, the largest ship file Quadrant reads",
+    );
+    assert_eq!(line.matches("big.toml").count(), 1, "{line}");
+    #[cfg(unix)]
+    {
+        cli_support::quick_one_line_error(
+            &["trials", "--ship", "/dev/zero"],
+            dir.path(),
+            30,
+            "/dev/zero: cannot read ship file: larger than 1 MiB, the largest ship file Quadrant reads",
+        );
+        cli_support::quick_one_line_error(
+            &[
+                "run",
+                "--condition",
+                "csrs",
+                "--maneuver",
+                "orders:/dev/zero",
+            ],
+            dir.path(),
+            30,
+            "/dev/zero: cannot read the orders file: larger than 4 MiB, the largest orders file Quadrant reads",
+        );
+    }
+    let (_, help, _) = output(&["run", "--help"]);
+    assert!(
+        help.contains("at most 1 MiB") && help.contains("at most 4 MiB"),
+        "{help}"
+    );
+}
+
+#[cfg(feature = "plot")]
+#[test]
+fn a_film_too_large_or_too_long_is_refused_before_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("long.toml"),
+        "duration_s = 100000.0\n[[order]]\ntime_s = 0.0\nhelm_deg = 10.0\n",
+    )
+    .unwrap();
+    let film = |extra: &[&str]| {
+        let mut args = vec!["animate", "--condition", "csrs", "--gif", "l.gif"];
+        args.extend_from_slice(extra);
+        args.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let args = film(&[
+        "--maneuver",
+        "orders:long.toml",
+        "--fps",
+        "50",
+        "--speedup",
+        "1",
+    ]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    cli_support::quick_one_line_error(
+        &args,
+        dir.path(),
+        20,
+        "error: the film would have 5000001 frames (100000 s at --fps 50 and --speedup 1); at most 10000",
+    );
+    let args = film(&[
+        "--maneuver",
+        "turning:-35",
+        "--size",
+        "8192x8192",
+        "--fps",
+        "1",
+        "--speedup",
+        "1000",
+    ]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    cli_support::quick_one_line_error(
+        &args,
+        dir.path(),
+        20,
+        "error: --size 8192x8192 is 67108864 pixels a frame; a film's frames hold at most 8294400 (3840x2160)",
+    );
+    assert!(!dir.path().join("l.gif").exists());
+    // A GIF under another format's name is refused, not quietly written.
+    cli_support::one_line_error(
+        &[
+            "animate",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--gif",
+            "a.png",
+        ],
+        Some(dir.path()),
+        "`a.png` does not end in .gif: animate writes an animated GIF only",
+    );
+    let (_, help, _) = output(&["animate", "--help"]);
+    assert!(
+        help.contains("at most 3840x2160") && help.contains("at most 10000"),
+        "{help}"
+    );
+}
+
+#[test]
+fn an_unwritable_output_is_refused_before_the_first_simulation() {
+    let dir = tempfile::tempdir().unwrap();
+    // 100 000 samples would take hours: the refusal must come first.
+    cli_support::quick_one_line_error(
+        &[
+            "montecarlo",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--samples",
+            "100000",
+            "--spread",
+            "5",
+            "--csv",
+            "/nonexistent/m.csv",
+        ],
+        dir.path(),
+        20,
+        "error: --csv /nonexistent/m.csv: cannot write: No such file or directory",
+    );
+    let line = cli_support::quick_one_line_error(
+        &[
+            "trials",
+            "--csv",
+            "keep.csv",
+            "--report",
+            "/nonexistent/r.png",
+        ],
+        dir.path(),
+        20,
+        "error: --report /nonexistent/r.png: cannot write: No such file or directory",
+    );
+    assert_eq!(
+        line.matches("r.png").count(),
+        1,
+        "the path named once: {line}"
+    );
+    #[cfg(feature = "plot")]
+    cli_support::quick_one_line_error(
+        &[
+            "animate",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "zigzag:20/20",
+            "--gif",
+            "/nonexistent/l.gif",
+        ],
+        dir.path(),
+        20,
+        "error: --gif /nonexistent/l.gif: cannot write: No such file or directory",
+    );
+    std::fs::create_dir(dir.path().join("out")).unwrap();
+    cli_support::one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--csv",
+            "out",
+        ],
+        Some(dir.path()),
+        "error: --csv out: is a directory; give a file name",
+    );
+}
+
+#[test]
+fn a_failed_command_leaves_every_existing_file_as_it_was() {
+    let dir = tempfile::tempdir().unwrap();
+    let keep = dir.path().join("keep.csv");
+    std::fs::write(&keep, "kept\n").unwrap();
+    cli_support::one_line_error(
+        &[
+            "trials",
+            "--csv",
+            "keep.csv",
+            "--report",
+            "/nonexistent/r.png",
+        ],
+        Some(dir.path()),
+        "--report /nonexistent/r.png",
+    );
+    cli_support::one_line_error(
+        &[
+            "montecarlo",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--samples",
+            "2",
+            "--spread",
+            "5",
+            "--csv",
+            "keep.csv",
+            "--png",
+            "/nonexistent/m.png",
+        ],
+        Some(dir.path()),
+        "--png /nonexistent/m.png",
+    );
+    // A failure after the run (an orders file without a duration) writes nothing either.
+    std::fs::write(
+        dir.path().join("o.toml"),
+        "[[order]]\ntime_s = 0.0\nhelm_deg = 5.0\n",
+    )
+    .unwrap();
+    cli_support::one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:o.toml",
+            "--csv",
+            "keep.csv",
+        ],
+        Some(dir.path()),
+        "gives no duration_s",
+    );
+    assert_eq!(std::fs::read_to_string(&keep).unwrap(), "kept\n");
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(names.len(), 2, "no temporary file left: {names:?}");
+}
+
+#[test]
+fn an_output_that_is_an_input_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    cli_support::tanker_copy(dir.path(), "in.toml");
+    let before = std::fs::read(dir.path().join("in.toml")).unwrap();
+    cli_support::one_line_error(
+        &["trials", "--ship", "in.toml", "--csv", "in.toml"],
+        Some(dir.path()),
+        "error: --csv in.toml: is the ship file this command reads (--ship in.toml); name another file",
+    );
+    let orders = "duration_s = 60.0\n[[order]]\ntime_s = 0.0\nhelm_deg = 5.0\n";
+    std::fs::write(dir.path().join("o.toml"), orders).unwrap();
+    cli_support::one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "orders:o.toml",
+            "--csv",
+            "./o.toml",
+        ],
+        Some(dir.path()),
+        "error: --csv ./o.toml: is the orders file this command reads (--maneuver o.toml); name another file",
+    );
+    assert_eq!(std::fs::read(dir.path().join("in.toml")).unwrap(), before);
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("o.toml")).unwrap(),
+        orders
+    );
+    #[cfg(feature = "plot")]
+    cli_support::one_line_error(
+        &[
+            "plot", "--figure", "fig5", "--png", "f.png", "--svg", "f.png",
+        ],
+        Some(dir.path()),
+        "error: --svg f.png: is also the file of --png; give each output its own file",
+    );
+}
+
+#[test]
+fn a_dash_is_standard_output_and_a_device_is_written_not_replaced() {
+    let dir = tempfile::tempdir().unwrap();
+    let (code, stdout, stderr) = cli_support::output_in(
+        dir.path(),
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--duration",
+            "20",
+            "--csv",
+            "-",
+        ],
+    );
+    assert_eq!((code, stderr.as_str()), (0, ""));
+    assert!(
+        stdout.starts_with("t_s,"),
+        "{}",
+        &stdout[..stdout.len().min(200)]
+    );
+    assert!(
+        !stdout.contains("approach"),
+        "the summary stays off a CSV on stdout"
+    );
+    assert!(!dir.path().join("-").exists());
+    cli_support::one_line_error(
+        &["trials", "--json", "--csv", "-"],
+        Some(dir.path()),
+        "error: --csv and --json both write to standard output; send one of them to a file",
+    );
+    // A named pipe (as /dev/stdout is under `| head`) is written through, not renamed
+    // over: a rename would leave a regular file in its place.
+    #[cfg(unix)]
+    {
+        let fifo = dir.path().join("pipe");
+        let made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(made.success());
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
+        };
+        let (code, stdout, stderr) = cli_support::output_in(
+            dir.path(),
+            &[
+                "run",
+                "--condition",
+                "csrs",
+                "--maneuver",
+                "turning:-35",
+                "--duration",
+                "20",
+                "--csv",
+                "pipe",
+            ],
+        );
+        assert_eq!((code, stderr.as_str()), (0, ""));
+        assert!(stdout.contains("approach"), "{stdout}");
+        assert!(reader.join().unwrap().starts_with("t_s,"));
+        use std::os::unix::fs::FileTypeExt;
+        assert!(
+            std::fs::symlink_metadata(&fifo)
+                .unwrap()
+                .file_type()
+                .is_fifo()
+        );
+    }
+}
+
+#[test]
+fn messages_show_numbers_short_and_name_no_rust_type() {
+    assert_one_line_error(
+        &[
+            "run",
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+            "--duration",
+            "1e300",
+        ],
+        "error: --duration 1e300 s exceeds the longest run Quadrant records, 100000 s",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let ship = cli_support::tanker_copy(dir.path(), "t.toml");
+    let mut text = std::fs::read_to_string(&ship).unwrap();
+    text.push_str("\n[telegraph]\nrpm = 3\n");
+    std::fs::write(&ship, text).unwrap();
+    let line = cli_support::one_line_error(
+        &["trials", "--ship", "t.toml"],
+        Some(dir.path()),
+        "in [telegraph]: field `rpm`: invalid type: integer `3`, expected a table",
+    );
+    assert!(!line.contains("struct"), "{line}");
+}

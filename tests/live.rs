@@ -99,3 +99,26 @@ fn a_saved_session_replays_through_run_to_the_same_position() {
         assert!(present.psi_rad.abs() > 0.3, "{present:?}");
     }
 }
+
+/// `gui --view live --maneuver orders:assets/orders/con_the_tanker.toml --time 1e12`
+/// hands the con over where the file's run ends, 900 s, as `--help` promises ("clamped
+/// to the run"), rather than stopping at the last order (180 s) with "the live session
+/// has reached the longest run".
+#[test]
+fn a_hand_over_time_past_the_run_is_clamped_to_its_end() {
+    use quadrant::live::hand_over_time_s;
+    use quadrant::maneuver::OrderSchedule;
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/orders/con_the_tanker.toml");
+    let schedule = OrderSchedule::load(&path).unwrap();
+    assert_eq!(hand_over_time_s(&schedule, None, 1e12), 900.0);
+    assert_eq!(hand_over_time_s(&schedule, Some(300.0), 1e12), 300.0);
+    assert_eq!(hand_over_time_s(&schedule, None, 240.0), 240.0);
+    assert_eq!(hand_over_time_s(&schedule, None, f64::NAN), 0.0);
+    let ship = common::tanker();
+    let speed = ship.approach_speed_m_s;
+    let file = common::tanker_file();
+    let mut live = LiveRun::start(ship, Condition::Csrs, speed, telegraph(&file)).unwrap();
+    live.follow(&schedule, 1e12).unwrap();
+    assert_eq!(live.time_s(), 900.0);
+}

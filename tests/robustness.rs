@@ -352,3 +352,137 @@ fn the_catalogue_ranges_cover_every_group_the_sweep_draws_from() {
         assert!(coefficients.iter().any(|c| c.group == group), "{group:?}");
     }
 }
+
+// Issue 23: orders files as files, and the newer commands' arguments.
+
+/// `[[order]]` tables at the given times, each with a helm order, one per 4 lines
+/// after a first line, so order i stands at line 2 + 4 i.
+fn orders_text(times: &[f64]) -> String {
+    let mut text = String::from("duration_s = 99999.0\n");
+    for (i, t) in times.iter().enumerate() {
+        let helm = if i % 2 == 0 { 10.0 } else { -10.0 };
+        text.push_str(&format!(
+            "[[order]]\ntime_s = {t:?}\nhelm_deg = {helm:?}\n\n"
+        ));
+    }
+    text
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// An orders file of arbitrary bytes, read from disk as the command line reads
+    /// it: a one-line message naming the file, or a schedule.
+    #[test]
+    fn orders_files_of_arbitrary_bytes_load_or_say_why(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("orders.toml");
+        std::fs::write(&path, &bytes).unwrap();
+        if let Err(e) = OrderSchedule::load(&path) {
+            let message = e.to_string();
+            prop_assert!(!message.contains('\n') && message.starts_with(&path.display().to_string()), "{}", message);
+        }
+    }
+
+    /// Many orders: every order knows its own line (found in one pass of the file).
+    #[test]
+    fn each_order_of_a_long_file_knows_its_line(steps in proptest::collection::vec(0.0f64..50.0, 1..400)) {
+        let times: Vec<f64> = steps.iter().scan(0.0, |t, dt| { *t += dt; Some(*t) }).collect();
+        let schedule = OrderSchedule::parse(&orders_text(&times), ORIGIN).unwrap();
+        prop_assert_eq!(schedule.orders.len(), times.len());
+        for (i, order) in schedule.orders.iter().enumerate() {
+            prop_assert_eq!(order.line, Some(2 + 4 * i));
+            prop_assert_eq!(order.time_s, times[i]);
+        }
+    }
+}
+
+#[cfg(feature = "plot")]
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// `animate`'s rates, span and size: refused with one line, or a film of at most
+    /// MAX_FRAMES frames of at most MAX_FRAME_PIXELS pixels.
+    #[test]
+    fn film_specs_are_bounded_or_refused(
+        fps in prop_oneof![-1e300f64..1e300, 0.0f64..60.0, Just(f64::NAN)],
+        speedup in prop_oneof![-1e300f64..1e300, 0.5f64..1100.0, Just(f64::INFINITY)],
+        from_s in prop_oneof![0.0f64..1000.0, -1e300f64..1e300],
+        to_s in prop::option::of(prop_oneof![0.0f64..2000.0, -1e300f64..1e300]),
+        width in 64u32..=8192,
+        height in 64u32..=8192,
+        end_s in 0.0f64..100_000.0,
+    ) {
+        use quadrant::plot::animation::{AnimationSpec, MAX_FRAMES, MAX_FRAME_PIXELS, frame_times};
+        let spec = AnimationSpec { size: (width, height), fps, speedup, from_s, to_s };
+        match frame_times(&spec, end_s) {
+            Ok(times) => {
+                prop_assert!(!times.is_empty() && times.len() <= MAX_FRAMES);
+                prop_assert!(u64::from(width) * u64::from(height) <= MAX_FRAME_PIXELS);
+                prop_assert!(times.iter().all(|t| t.is_finite() && *t <= end_s + 1e-6));
+            }
+            Err(e) => {
+                let message = e.to_string();
+                prop_assert!(!message.contains('\n') && message.len() < 300, "{}", message);
+            }
+        }
+    }
+}
+
+/// One argument of a newer command with a hostile value.
+fn hostile_value() -> impl Strategy<Value = String> {
+    prop_oneof![
+        "[-0-9.e+]{0,8}",
+        Just("1e300".to_string()),
+        Just("-1e300".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just(String::new()),
+        "\\PC{0,12}",
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// trials, montecarlo, sensitivity and animate under hostile values of their
+    /// arguments: each ends at once with one line on stderr (an unwritable output is
+    /// among the arguments, so whatever parses stops at the output check, before any
+    /// run).
+    #[test]
+    fn the_newer_commands_refuse_hostile_arguments_in_one_line(
+        command in 0usize..4,
+        flag in 0usize..6,
+        value in hostile_value(),
+    ) {
+        let (base, flags): (&[&str], [&str; 6]) = match command {
+            0 => (&["trials", "--csv", "/nonexistent/x.csv"], ["--speed-kn", "--condition", "--size", "--ship", "--report", "--csv"]),
+            1 => (
+                &["montecarlo", "--condition", "csrs", "--maneuver", "turning:-35", "--samples", "3", "--spread", "5", "--csv", "/nonexistent/x.csv"],
+                ["--samples", "--spread", "--groups", "--seed", "--distribution", "--histogram"],
+            ),
+            2 => (
+                &["sensitivity", "--condition", "csrs", "--maneuver", "turning:-35", "--all", "--csv", "/nonexistent/x.csv"],
+                ["--percent", "--bars", "--size", "--maneuver", "--speed-kn", "--png"],
+            ),
+            _ => (
+                &["animate", "--condition", "csrs", "--maneuver", "turning:-35", "--gif", "/nonexistent/x.gif"],
+                ["--fps", "--speedup", "--size", "--from", "--to", "--maneuver"],
+            ),
+        };
+        let mut args: Vec<String> = base.iter().map(|s| s.to_string()).collect();
+        args.push(flags[flag].to_string());
+        args.push(value);
+        let out = assert_cmd::Command::cargo_bin("quadrant")
+            .unwrap()
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .args(&args)
+            .timeout(std::time::Duration::from_secs(30))
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        prop_assert!(out.status.code().is_some_and(|c| c != 0), "{:?}: {:?} {}", args, out.status, stderr);
+        prop_assert_eq!(stderr.trim_end().lines().count(), 1, "{:?}: {}", args, stderr);
+        prop_assert!(stderr.starts_with("error: ") && !stderr.contains("panicked"), "{}", stderr);
+    }
+}

@@ -10,7 +10,7 @@ use super::plot::run_label;
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{RunSetup, simulate};
-use quadrant::plot::animation::{AnimationSpec, write_gif};
+use quadrant::plot::animation::{AnimationSpec, gif_bytes};
 use quadrant::plot::export::parse_size;
 use quadrant::plot::figures::LabelledRun;
 
@@ -19,7 +19,7 @@ use quadrant::plot::figures::LabelledRun;
 /// frames), the whole run.
 #[derive(Debug, clap::Args)]
 #[command(
-    after_help = "Defaults for slides: --size 960x540 (16:9), --fps 10, --speedup 30 (a 20/20 zigzag of 634 s plays in 21 s), the whole run. Frames: floor((T1 - T0) fps / speedup) + 1."
+    after_help = "Defaults for slides: --size 960x540 (16:9), --fps 10, --speedup 30 (a 20/20 zigzag of 634 s plays in 21 s), the whole run. Frames: floor((T1 - T0) fps / speedup) + 1, at most 10000."
 )]
 pub struct AnimateArgs {
     #[command(flatten)]
@@ -30,8 +30,8 @@ pub struct AnimateArgs {
     /// The run to film, e.g. zigzag:20/20, turning:-35, crashback:0.
     #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
     maneuver: ManeuverArg,
-    /// The GIF to write.
-    #[arg(long, value_name = "FILE")]
+    /// The GIF to write: a name ending in .gif, or `-` for standard output.
+    #[arg(long, value_name = "FILE.gif", value_parser = parse_gif_path)]
     gif: PathBuf,
     /// Frames per second of the film, 1 to 50.
     #[arg(long, value_name = "F", default_value_t = 10.0)]
@@ -39,7 +39,7 @@ pub struct AnimateArgs {
     /// Simulated seconds per second of film, 1 to 1000.
     #[arg(long, value_name = "S", default_value_t = 30.0)]
     speedup: f64,
-    /// Frame size in pixels.
+    /// Frame size in pixels, at most 3840x2160 in all (8 294 400 pixels).
     #[arg(long, value_name = "WxH", default_value = "960x540", value_parser = parse_size)]
     size: (u32, u32),
     /// First instant filmed, in simulated seconds.
@@ -50,12 +50,26 @@ pub struct AnimateArgs {
     to_s: Option<f64>,
 }
 
+/// A GIF's path: `.gif` at the end (any case), or `-`; a film is never written under
+/// another format's name.
+fn parse_gif_path(text: &str) -> Result<PathBuf, String> {
+    let path = PathBuf::from(text);
+    let is_gif = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("gif"));
+    if is_gif || text == "-" {
+        Ok(path)
+    } else {
+        Err(format!(
+            "`{text}` does not end in .gif: animate writes an animated GIF only"
+        ))
+    }
+}
+
 pub fn run(args: AnimateArgs) -> Result<String, String> {
-    let ship = args.ship.load()?;
-    let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
-    setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
-    let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
-    let labelled = LabelledRun::new(run_label(&args.maneuver.spec, &run), &run);
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), [&args.maneuver]);
+    let gif_output = outputs.plan("--gif", Some(&args.gif))?;
     let spec = AnimationSpec {
         size: args.size,
         fps: args.fps,
@@ -63,6 +77,13 @@ pub fn run(args: AnimateArgs) -> Result<String, String> {
         from_s: args.from_s,
         to_s: args.to_s,
     };
+    spec.check(args.maneuver.known_duration_s())
+        .map_err(|e| e.to_string())?;
+    let ship = args.ship.load()?;
+    let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
+    setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
+    let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
+    let labelled = LabelledRun::new(run_label(&args.maneuver.spec, &run), &run);
     // Hidden where stderr is no terminal (indicatif draws nothing there).
     let bar = ProgressBar::new(0);
     if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} frames {eta}") {
@@ -72,8 +93,11 @@ pub fn run(args: AnimateArgs) -> Result<String, String> {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     };
-    let bytes =
-        write_gif(&args.gif, &ship, &labelled, None, &spec, progress).map_err(|e| e.to_string())?;
+    let bytes = gif_bytes(&ship, &labelled, None, &spec, progress).map_err(|e| e.to_string())?;
     bar.finish_and_clear();
-    Ok(format!("{}: {} bytes\n", args.gif.display(), bytes))
+    let summary = format!("{}: {} bytes\n", args.gif.display(), bytes.len());
+    if let Some(output) = gif_output {
+        outputs.set(output, bytes);
+    }
+    outputs.commit(summary)
 }

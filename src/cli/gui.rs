@@ -8,7 +8,7 @@ use quadrant::app::{GuiOptions, run as run_app};
 
 #[derive(Debug, Default, clap::Args)]
 pub struct GuiArgs {
-    /// Ship file (TOML); the bundled tanker if omitted.
+    /// Ship file (TOML, at most 1 MiB); the bundled tanker if omitted.
     #[arg(long, value_name = "FILE")]
     ship: Option<PathBuf>,
     /// The maneuver to start with (default zigzag:20/20).
@@ -36,6 +36,10 @@ fn parse_time(text: &str) -> Result<f64, String> {
 }
 
 pub fn run(args: GuiArgs) -> Result<String, String> {
+    // The app writes the screenshot itself; its path is checked before the window
+    // opens, as every command's outputs are.
+    let mut outputs = super::outputs_reading(args.ship.as_deref(), &args.maneuver);
+    outputs.plan("--screenshot", args.screenshot.as_deref())?;
     run_app(GuiOptions {
         ship: args.ship,
         maneuver: args.maneuver.map(|m| m.maneuver),

@@ -6,6 +6,7 @@ mod animate;
 #[cfg(feature = "app")]
 mod gui;
 mod monte_carlo;
+mod outputs;
 #[cfg(feature = "plot")]
 mod plot;
 mod run;
@@ -73,7 +74,7 @@ enum Command {
 /// Ship and speed, shared by the commands that simulate.
 #[derive(Debug, clap::Args)]
 struct ShipArgs {
-    /// Ship file (TOML); the bundled tanker if omitted.
+    /// Ship file (TOML, at most 1 MiB); the bundled tanker if omitted.
     #[arg(long, value_name = "FILE")]
     ship: Option<PathBuf>,
     /// Approach speed in knots; the ship file's if omitted.
@@ -111,6 +112,38 @@ struct ManeuverArg {
     maneuver: quadrant::maneuver::Maneuver,
 }
 
+impl ManeuverArg {
+    /// The orders file `orders:FILE` reads.
+    fn orders_path(&self) -> Option<&Path> {
+        match &self.maneuver {
+            quadrant::maneuver::Maneuver::Orders(schedule) => Some(Path::new(&schedule.origin)),
+            _ => None,
+        }
+    }
+
+    /// The run's end where it is fixed before the run: an orders file's duration.
+    fn known_duration_s(&self) -> Option<f64> {
+        match &self.maneuver {
+            quadrant::maneuver::Maneuver::Orders(schedule) => schedule.duration_s,
+            _ => None,
+        }
+    }
+}
+
+/// The command's outputs, with the ship file and the orders files it reads as its
+/// inputs, which no output may replace.
+fn outputs_reading<'a>(
+    ship: Option<&Path>,
+    maneuvers: impl IntoIterator<Item = &'a ManeuverArg>,
+) -> outputs::Outputs {
+    let mut outputs = outputs::Outputs::new();
+    outputs.input("--ship", "ship file", ship);
+    for maneuver in maneuvers {
+        outputs.input("--maneuver", "orders file", maneuver.orders_path());
+    }
+    outputs
+}
+
 fn parse_maneuver(text: &str) -> Result<ManeuverArg, String> {
     Ok(ManeuverArg {
         spec: text.trim().to_string(),
@@ -137,12 +170,15 @@ fn subject_of(
 /// `--duration`, refused above the longest run the history holds.
 fn check_duration(duration_s: Option<f64>) -> Result<Option<f64>, String> {
     use quadrant::maneuver::MAX_RUN_DURATION_S;
+    use quadrant::units::number_text;
     match duration_s {
         Some(d) if d > MAX_RUN_DURATION_S => Err(format!(
-            "--duration {d} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
+            "--duration {} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s",
+            number_text(d)
         )),
         Some(d) if !(d > 0.0 && d.is_finite()) => Err(format!(
-            "--duration {d}: give a positive number of seconds up to {MAX_RUN_DURATION_S}"
+            "--duration {}: give a positive number of seconds up to {MAX_RUN_DURATION_S}",
+            number_text(d)
         )),
         _ => Ok(duration_s),
     }
@@ -182,6 +218,26 @@ fn progress_bar(command: &str) -> indicatif::ProgressBar {
         bar.set_style(style);
     }
     bar
+}
+
+/// Figures drawn side by side as the planned PNG and SVG outputs' bytes.
+#[cfg(feature = "plot")]
+fn figure_outputs(
+    outputs: &mut outputs::Outputs,
+    figures: &[quadrant::plot::figure::Figure],
+    size: (u32, u32),
+    png: Option<outputs::Output>,
+    svg: Option<outputs::Output>,
+) -> Result<(), String> {
+    let (png_bytes, svg_bytes) =
+        quadrant::plot::export::figure_bytes(figures, size, png.is_some(), svg.is_some())
+            .map_err(|e| e.to_string())?;
+    for (output, bytes) in [(png, png_bytes), (svg, svg_bytes)] {
+        if let (Some(output), Some(bytes)) = (output, bytes) {
+            outputs.set(output, bytes);
+        }
+    }
+    Ok(())
 }
 
 /// Pretty JSON with a final newline.

@@ -10,7 +10,6 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
-use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristic;
 use quadrant::coefficients::Group;
 use quadrant::monte_carlo::statistics::PassRate;
@@ -35,7 +34,7 @@ pub struct MonteCarloArgs {
     /// characteristics.
     #[arg(long)]
     trials: bool,
-    /// Number of drawn ships.
+    /// Number of drawn ships, 1 to 100 000.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
     samples: u32,
     /// Sigma (normal) or half-width (uniform), in % of each value (0 to 50).
@@ -57,7 +56,8 @@ pub struct MonteCarloArgs {
     /// maneuver (with --trials: the margins of advance and tactical diameter).
     #[arg(long, value_name = "NAME")]
     histogram: Vec<String>,
-    /// One row per sample: its drawn coefficients and its characteristics.
+    /// One row per sample: its drawn coefficients and its characteristics (`-`:
+    /// standard output).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// Print JSON instead of the table.
@@ -120,6 +120,13 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
             "this build has no plot engine: --png and --svg need the `plot` feature".into(),
         );
     }
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), &args.maneuver);
+    if args.json {
+        outputs.text_to_stdout("--json")?;
+    }
+    let csv_output = outputs.plan("--csv", args.csv.as_deref())?;
+    let png_output = outputs.plan("--png", args.png.as_deref())?;
+    let svg_output = outputs.plan("--svg", args.svg.as_deref())?;
     let file = args.ship.load_file()?;
     let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
     let setup = MonteCarloSetup {
@@ -164,29 +171,22 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
         other => format!("{spec}: {other}"),
     })?;
     let context = format!("{}, {}, {spec}", file.name, args.condition);
-    if let Some(path) = &args.csv {
-        let bytes = samples_csv(&study)?;
-        write_atomically(path, &bytes)
-            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    if let Some(output) = csv_output {
+        outputs.set(output, samples_csv(&study)?);
     }
     #[cfg(feature = "plot")]
-    if args.png.is_some() || args.svg.is_some() {
+    if png_output.is_some() || svg_output.is_some() {
         let figure = quadrant::plot::figures::monte_carlo::figure(&study, &histograms, &context);
-        quadrant::plot::export::write_figures(
-            &[figure],
-            args.size,
-            args.png.as_deref(),
-            args.svg.as_deref(),
-        )
-        .map_err(|e| e.to_string())?;
+        super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
     }
     #[cfg(not(feature = "plot"))]
-    let _unused = &histograms;
-    if args.json {
-        super::to_json(&json(&study))
+    let _unused = (&histograms, png_output, svg_output);
+    let text = if args.json {
+        super::to_json(&json(&study))?
     } else {
-        Ok(table(&study, &context))
-    }
+        table(&study, &context)
+    };
+    outputs.commit(text)
 }
 
 fn cell(value: Option<f64>) -> String {

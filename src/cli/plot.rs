@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{ManeuverRun, RunSetup, simulate};
-use quadrant::plot::export::{parse_size, write_figures};
+use quadrant::plot::export::parse_size;
 use quadrant::plot::figures::{Extent, FigureName, LabelledRun, build};
 
 #[derive(Debug, clap::Args)]
@@ -54,6 +54,9 @@ pub fn run_label(spec: &str, run: &ManeuverRun) -> String {
 }
 
 pub fn run(args: PlotArgs) -> Result<String, String> {
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), &args.maneuver);
+    let png_output = outputs.plan("--png", Some(&args.png))?;
+    let svg_output = outputs.plan("--svg", args.svg.as_deref())?;
     let ship = args.ship.load()?;
     if args.figure.uses_runs() && args.maneuver.is_empty() {
         return Err(format!(
@@ -78,7 +81,6 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
         })
         .collect();
     let figure = build(args.figure, &ship, &labelled);
-    write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())
-        .map_err(|e| e.to_string())?;
-    Ok(String::new())
+    super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
+    outputs.commit(String::new())
 }

@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 
 use super::{ShipArgs, to_json};
-use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristics;
 use quadrant::history_csv;
 use quadrant::maneuver::{RunSetup, simulate};
@@ -19,16 +18,18 @@ pub struct RunArgs {
     condition: quadrant::condition::Condition,
     /// zigzag:DELTA/PSI[:port], turning:DELTA, initial-turning:DELTA, crashback:DELTA,
     /// spiral:DELTA_MAX, reverse-spiral:R'_MAX, pullout:DELTA or orders:FILE (degrees;
-    /// negative rudder is starboard).
+    /// negative rudder is starboard; an orders file of at most 4 MiB).
     #[arg(long, value_name = "SPEC", value_parser = super::parse_maneuver)]
     maneuver: super::ManeuverArg,
     /// Fixed duration in seconds; by default the run ends when its characteristics are complete.
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     duration: Option<f64>,
-    /// Write the time history and force breakdown to this CSV file.
+    /// Write the time history and force breakdown to this CSV file (`-`: standard
+    /// output).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
-    /// Write the CSV's rows every DT seconds (from 0.01) on the history's interpolant,
+    /// Write the CSV's rows every DT seconds (from 0.01, at most 1 000 000 rows) on the
+    /// history's interpolant,
     /// plus the events (helm orders, the rudder reaching its angle, engine ramps' ends,
     /// the end of the run) as their own rows; by default the integrator's own samples.
     #[arg(
@@ -63,12 +64,21 @@ pub struct RunArgs {
 }
 
 pub fn run(args: RunArgs) -> Result<String, String> {
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), [&args.maneuver]);
+    if args.json {
+        outputs.text_to_stdout("--json")?;
+    }
+    let csv_output = outputs.plan("--csv", args.csv.as_deref())?;
+    #[cfg(feature = "plot")]
+    let png_output = outputs.plan("--png", args.png.as_deref())?;
+    #[cfg(feature = "plot")]
+    let svg_output = outputs.plan("--svg", args.svg.as_deref())?;
     let ship = args.ship.load()?;
     let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
     setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
     setup.duration_s = super::check_duration(args.duration)?;
     let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
-    if let Some(path) = &args.csv {
+    if let Some(output) = csv_output {
         let sampled;
         let history = match args.sample_s {
             Some(interval_s) => {
@@ -81,11 +91,10 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         };
         let bytes =
             history_csv::to_csv(history).map_err(|e| format!("cannot format the CSV: {e}"))?;
-        write_atomically(path, &bytes)
-            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+        outputs.set(output, bytes);
     }
     #[cfg(feature = "plot")]
-    if args.png.is_some() || args.svg.is_some() {
+    if png_output.is_some() || svg_output.is_some() {
         use quadrant::plot::figures::{FigureName, LabelledRun, build};
         let labelled = [
             LabelledRun::new(super::plot::run_label(&args.maneuver.spec, &run), &run)
@@ -95,13 +104,7 @@ pub fn run(args: RunArgs) -> Result<String, String> {
             build(FigureName::Trajectory, &ship, &labelled),
             build(FigureName::Timeseries, &ship, &labelled),
         ];
-        quadrant::plot::export::write_figures(
-            &figures,
-            args.size,
-            args.png.as_deref(),
-            args.svg.as_deref(),
-        )
-        .map_err(|e| e.to_string())?;
+        super::figure_outputs(&mut outputs, &figures, args.size, png_output, svg_output)?;
     }
     let mut columns: Vec<(&str, Option<f64>)> = Characteristics::of(&run)
         .values()
@@ -132,7 +135,7 @@ pub fn run(args: RunArgs) -> Result<String, String> {
                 )
             })
             .collect();
-        return to_json(&object);
+        return outputs.commit(to_json(&object)?);
     }
     let mut out = String::new();
     out.push_str(&format!(
@@ -153,5 +156,5 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         out.push_str(&format!("  {name:<width$} {shown:>12}"));
         out.push('\n');
     }
-    Ok(out)
+    outputs.commit(out)
 }

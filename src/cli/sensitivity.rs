@@ -10,7 +10,6 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
-use quadrant::atomic_write::write_atomically;
 use quadrant::sensitivity::{
     DEFAULT_PERCENT, PERCENT_RANGE, SensitivityError, SweepSetup, run_sweep, sweep,
 };
@@ -49,7 +48,7 @@ pub struct SensitivityArgs {
     /// change the ship rather than its hydrodynamics.
     #[arg(long)]
     dimensions: bool,
-    /// Write one row per coefficient to this CSV file.
+    /// Write one row per coefficient to this CSV file (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// Print JSON instead of the table (with --all).
@@ -93,6 +92,15 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
                 .to_string(),
         );
     }
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), &args.maneuver);
+    if args.json {
+        outputs.text_to_stdout("--json")?;
+    }
+    let csv_output = outputs.plan("--csv", args.csv.as_deref())?;
+    let png_output = outputs.plan("--png", args.png.as_deref())?;
+    let svg_output = outputs.plan("--svg", args.svg.as_deref())?;
+    #[cfg(not(feature = "plot"))]
+    let _unused = (png_output, svg_output);
     let file = args.ship.load_file()?;
     let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
     let setup = SweepSetup {
@@ -117,59 +125,42 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
             let result = sweep(&file, &setup, name, &progress, &CANCEL);
             bar.finish_and_clear();
             let result = result.map_err(failed)?;
-            if let Some(path) = &args.csv {
-                write(path, &sweep_csv(&result)?)?;
+            if let Some(output) = csv_output {
+                outputs.set(output, sweep_csv(&result)?);
             }
             #[cfg(feature = "plot")]
-            if args.png.is_some() || args.svg.is_some() {
+            if png_output.is_some() || svg_output.is_some() {
                 let figure = quadrant::plot::figures::tornado::figure(
                     &result,
                     &context,
                     usize::from(args.bars),
                 );
-                write_figure(figure, &args)?;
+                super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
             }
-            Ok(sweep_table(&result, &context))
+            outputs.commit(sweep_table(&result, &context))
         }
         _ => {
             let runs = run_sweep(&file, &setup, &progress, &CANCEL);
             bar.finish_and_clear();
             let matrix = runs.map_err(failed)?.matrix();
-            if let Some(path) = &args.csv {
-                write(path, &matrix_csv(&matrix)?)?;
+            if let Some(output) = csv_output {
+                outputs.set(output, matrix_csv(&matrix)?);
             }
             #[cfg(feature = "plot")]
-            if args.png.is_some() || args.svg.is_some() {
+            if png_output.is_some() || svg_output.is_some() {
                 let figure = quadrant::plot::figures::heat_map::figure(
                     &matrix,
                     &context,
                     usize::from(args.bars),
                 );
-                write_figure(figure, &args)?;
+                super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
             }
-            if args.json {
-                super::to_json(&matrix_json(&matrix))
+            let text = if args.json {
+                super::to_json(&matrix_json(&matrix))?
             } else {
-                Ok(matrix_table(&matrix, &context))
-            }
+                matrix_table(&matrix, &context)
+            };
+            outputs.commit(text)
         }
     }
-}
-
-fn write(path: &std::path::Path, bytes: &[u8]) -> Result<(), String> {
-    write_atomically(path, bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
-}
-
-#[cfg(feature = "plot")]
-fn write_figure(
-    figure: quadrant::plot::figure::Figure,
-    args: &SensitivityArgs,
-) -> Result<(), String> {
-    quadrant::plot::export::write_figures(
-        &[figure],
-        args.size,
-        args.png.as_deref(),
-        args.svg.as_deref(),
-    )
-    .map_err(|e| e.to_string())
 }

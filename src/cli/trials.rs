@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use serde_json::{Value, json};
 
 use super::{ShipArgs, parse_condition, to_json};
-use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::pullout::PulloutSide;
 use quadrant::characteristics::spiral::SpiralPoint;
 use quadrant::condition::Condition;
@@ -24,7 +23,7 @@ pub struct TrialsArgs {
     /// Print the verdicts, spiral and pull-out as JSON.
     #[arg(long)]
     json: bool,
-    /// Write the criteria table to this CSV file.
+    /// Write the criteria table to this CSV file (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     csv: Option<PathBuf>,
     /// Draw the one-page report (verdicts, turning circles, zigzags, stopping track,
@@ -61,6 +60,13 @@ fn report_format(path: &std::path::Path) -> Option<&'static str> {
 }
 
 pub fn run(args: TrialsArgs) -> Result<String, String> {
+    let mut outputs = super::outputs_reading(args.ship.ship.as_deref(), []);
+    if args.json {
+        outputs.text_to_stdout("--json")?;
+    }
+    let csv_output = outputs.plan("--csv", args.csv.as_deref())?;
+    #[cfg(feature = "plot")]
+    let report_output = outputs.plan("--report", args.report.as_deref())?;
     let ship = args.ship.load()?;
     let condition = args.condition.unwrap_or(Condition::Csrs);
     let speed_m_s = args.ship.approach_speed_m_s(&ship);
@@ -70,27 +76,23 @@ pub fn run(args: TrialsArgs) -> Result<String, String> {
     } else {
         "the ship file's approach speed"
     };
-    if let Some(path) = &args.csv {
-        let bytes = criteria_csv(&report)?;
-        write_atomically(path, &bytes)
-            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    if let Some(output) = csv_output {
+        outputs.set(output, criteria_csv(&report)?);
     }
     #[cfg(feature = "plot")]
-    if let Some(path) = &args.report {
+    if let (Some(output), Some(path)) = (report_output, &args.report) {
         let figure = quadrant::plot::figures::trials_report::figure(&report);
-        let is_png = report_format(path) == Some("png");
-        let (png, svg) = if is_png {
-            (Some(path.as_path()), None)
+        let (png, svg) = if report_format(path) == Some("png") {
+            (Some(output), None)
         } else {
-            (None, Some(path.as_path()))
+            (None, Some(output))
         };
-        quadrant::plot::export::write_figures(&[figure], args.size, png, svg)
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        super::figure_outputs(&mut outputs, &[figure], args.size, png, svg)?;
     }
     if args.json {
-        return to_json(&report_json(&report, speed_source));
+        return outputs.commit(to_json(&report_json(&report, speed_source))?);
     }
-    Ok(report_text(&report, speed_source))
+    outputs.commit(report_text(&report, speed_source))
 }
 
 fn number(value: Option<f64>) -> Value {

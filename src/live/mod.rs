@@ -51,6 +51,24 @@ pub enum LiveError {
     Write { path: String, message: String },
 }
 
+/// When the con is handed over from a schedule asked to hand over at `requested_s`
+/// (`gui --time`): clamped to the schedule's run, which ends at `duration_s` (the
+/// run's own, given) or the file's duration_s, and never after the longest run
+/// Quadrant records, as the playback view clamps its cursor to the run.
+pub fn hand_over_time_s(
+    schedule: &OrderSchedule,
+    duration_s: Option<f64>,
+    requested_s: f64,
+) -> f64 {
+    let end_s = duration_s
+        .or(schedule.duration_s)
+        .map_or(MAX_RUN_DURATION_S, |d| d.min(MAX_RUN_DURATION_S));
+    if requested_s.is_nan() {
+        return 0.0;
+    }
+    requested_s.clamp(0.0, end_s)
+}
+
 /// A ship being conned.
 pub struct LiveRun {
     ship: Ship,
@@ -221,6 +239,7 @@ impl LiveRun {
     /// Takes the con from a recorded schedule: each of its orders up to `until_s` is
     /// given at its time (and recorded again), then the run goes on to `until_s`.
     pub fn follow(&mut self, schedule: &OrderSchedule, until_s: f64) -> Result<(), LiveError> {
+        let until_s = hand_over_time_s(schedule, None, until_s);
         for order in schedule.orders.iter().filter(|o| o.time_s <= until_s) {
             if order.time_s < self.time_s() {
                 continue;

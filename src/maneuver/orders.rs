@@ -17,10 +17,13 @@ use std::path::Path;
 use serde::Deserialize;
 
 use super::{MAX_RUN_DURATION_S, ManeuverError};
+use crate::bounded_read::read_to_string_bounded;
 use crate::condition::{Condition, EngineControl};
 use crate::simulation::Simulator;
-use crate::toml_source::{LocatedError, Segment, line_of_path, parse_toml};
-use crate::units::rpm_to_rps;
+use crate::toml_source::{
+    LocatedError, Segment, line_of_path, lines_of_array_elements, parse_toml,
+};
+use crate::units::{number_text, rpm_to_rps};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -69,15 +72,24 @@ const MAX_STEAM_FRACTION: f64 = 1.0;
 const MAX_HELM_DEG: f64 = 90.0;
 const MAX_RPM: f64 = 1000.0;
 
+/// The largest orders file read: some 90 000 orders, more than the longest run holds
+/// at one a second.
+pub const MAX_ORDERS_FILE_BYTES: u64 = 4 << 20;
+
 impl OrderSchedule {
+    /// Reads and parses the orders file at `path`, refused unread above
+    /// [`MAX_ORDERS_FILE_BYTES`].
     pub fn load(path: &Path) -> Result<Self, LocatedError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| LocatedError {
-            origin: origin.clone(),
-            line: None,
-            field: String::new(),
-            message: format!("cannot read the orders file: {e}"),
-        })?;
+        let text =
+            read_to_string_bounded(path, MAX_ORDERS_FILE_BYTES, "orders file").map_err(|e| {
+                LocatedError {
+                    origin: origin.clone(),
+                    line: None,
+                    field: String::new(),
+                    message: format!("cannot read the orders file: {e}"),
+                }
+            })?;
         Self::parse(&text, &origin)
     }
 
@@ -105,7 +117,10 @@ impl OrderSchedule {
                 return Err(fail(
                     None,
                     "duration_s",
-                    format!("must be a positive number of seconds, got {duration_s}"),
+                    format!(
+                        "must be a positive number of seconds, got {}",
+                        number_text(duration_s)
+                    ),
                 ));
             }
             if duration_s > MAX_RUN_DURATION_S {
@@ -113,12 +128,14 @@ impl OrderSchedule {
                     None,
                     "duration_s",
                     format!(
-                        "{duration_s} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s"
+                        "{} s exceeds the longest run Quadrant records, {MAX_RUN_DURATION_S} s",
+                        number_text(duration_s)
                     ),
                 ));
             }
         }
         let mut orders = Vec::with_capacity(file.order.len());
+        let order_lines = lines_of_array_elements(text, "order");
         let mut previous_time = 0.0;
         for (i, o) in file.order.iter().enumerate() {
             let at = Some(i);
@@ -127,8 +144,9 @@ impl OrderSchedule {
                     at,
                     "time_s",
                     format!(
-                        "must be finite, at least 0 and not before the previous order ({previous_time} s), got {}",
-                        o.time_s
+                        "must be finite, at least 0 and not before the previous order ({} s), got {}",
+                        number_text(previous_time),
+                        number_text(o.time_s)
                     ),
                 ));
             }
@@ -140,7 +158,8 @@ impl OrderSchedule {
                     at,
                     "helm_deg",
                     format!(
-                        "must be within -{MAX_HELM_DEG}..{MAX_HELM_DEG} deg (positive to port), got {helm}"
+                        "must be within -{MAX_HELM_DEG}..{MAX_HELM_DEG} deg (positive to port), got {}",
+                        number_text(helm)
                     ),
                 ));
             }
@@ -149,7 +168,10 @@ impl OrderSchedule {
                 return Err(fail(
                     at,
                     "ramp_s",
-                    format!("must be a number of seconds >= 0, got {ramp_s}"),
+                    format!(
+                        "must be a number of seconds >= 0, got {}",
+                        number_text(ramp_s)
+                    ),
                 ));
             }
             let engine = match (o.rpm, o.steam_fraction) {
@@ -164,7 +186,10 @@ impl OrderSchedule {
                     return Err(fail(
                         at,
                         "rpm",
-                        format!("must be within -{MAX_RPM}..{MAX_RPM}, got {rpm}"),
+                        format!(
+                            "must be within -{MAX_RPM}..{MAX_RPM}, got {}",
+                            number_text(rpm)
+                        ),
                     ));
                 }
                 (None, Some(q)) if !(q.is_finite() && q.abs() <= MAX_STEAM_FRACTION) => {
@@ -172,7 +197,8 @@ impl OrderSchedule {
                         at,
                         "steam_fraction",
                         format!(
-                            "must be within -1..1 (fraction of rated steam, negative astern), got {q}"
+                            "must be within -1..1 (fraction of rated steam, negative astern), got {}",
+                            number_text(q)
                         ),
                     ));
                 }
@@ -205,7 +231,7 @@ impl OrderSchedule {
                 time_s: o.time_s,
                 helm_rad: o.helm_deg.map(f64::to_radians),
                 engine,
-                line: line_of_path(text, &[Segment::Key("order"), Segment::Index(i)]),
+                line: order_lines.get(i).copied(),
             });
         }
         Ok(Self {

@@ -16,11 +16,19 @@ use super::offscreen::{OffscreenRenderer, RenderError};
 use super::tessellate::tessellate;
 use crate::atomic_write::write_atomically;
 use crate::model::ship::Ship;
+use crate::units::number_text;
 
 /// Frames per second accepted (the GIF's delay is in hundredths of a second).
 pub const FPS_RANGE: std::ops::RangeInclusive<f64> = 1.0..=50.0;
 /// Simulated seconds per second of animation accepted.
 pub const SPEEDUP_RANGE: std::ops::RangeInclusive<f64> = 1.0..=1000.0;
+
+/// The most frames a film holds: 1000 s of film at 10 fps, hours to render at the
+/// largest size.
+pub const MAX_FRAMES: usize = 10_000;
+/// The most pixels a frame holds: 3840x2160 (4K UHD). Rendering, the palette's
+/// samples and each frame's indices stay a few hundred MB.
+pub const MAX_FRAME_PIXELS: u64 = 3840 * 2160;
 
 /// What to film.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -36,11 +44,29 @@ pub struct AnimationSpec {
 
 #[derive(Debug, Error)]
 pub enum AnimationError {
-    #[error("--fps {0} is outside 1 to 50 frames per second")]
+    #[error("--fps {} is outside 1 to 50 frames per second", number_text(*.0))]
     Fps(f64),
-    #[error("--speedup {0} is outside 1 to 1000 simulated seconds per second")]
+    #[error("--speedup {} is outside 1 to 1000 simulated seconds per second", number_text(*.0))]
     Speedup(f64),
-    #[error("--from {from} s to --to {to} s is no time span within the run (0 to {end} s)")]
+    #[error(
+        "--size {}x{} is {} pixels a frame; a film's frames hold at most {MAX_FRAME_PIXELS} (3840x2160)",
+        .0.0, .0.1, u64::from(.0.0) * u64::from(.0.1)
+    )]
+    Size((u32, u32)),
+    #[error(
+        "the film would have {} frames ({span_s} s at --fps {fps} and --speedup {speedup}); at most {MAX_FRAMES}: raise --speedup, lower --fps or film less with --from/--to",
+        number_text(*.count)
+    )]
+    Frames {
+        count: f64,
+        span_s: String,
+        fps: f64,
+        speedup: f64,
+    },
+    #[error(
+        "--from {} s to --to {} s is no time span within the run (0 to {} s)",
+        number_text(*.from), number_text(*.to), number_text(*.end)
+    )]
     Span { from: f64, to: f64, end: f64 },
     #[error(transparent)]
     Render(#[from] RenderError),
@@ -53,16 +79,47 @@ pub enum AnimationError {
     },
 }
 
+impl AnimationSpec {
+    /// Checks what can be checked before the run: the rates, the frame size, and the
+    /// frame count when the span's end is known (`--to`, or `end_s`, the run's end
+    /// where it is fixed in advance).
+    pub fn check(&self, end_s: Option<f64>) -> Result<(), AnimationError> {
+        if !FPS_RANGE.contains(&self.fps) {
+            return Err(AnimationError::Fps(self.fps));
+        }
+        if !SPEEDUP_RANGE.contains(&self.speedup) {
+            return Err(AnimationError::Speedup(self.speedup));
+        }
+        if u64::from(self.size.0) * u64::from(self.size.1) > MAX_FRAME_PIXELS {
+            return Err(AnimationError::Size(self.size));
+        }
+        if let Some(to) = self.to_s.or(end_s) {
+            self.check_count(to)?;
+        }
+        Ok(())
+    }
+
+    /// floor((to - from) fps / speedup) + 1, refused above [`MAX_FRAMES`].
+    fn check_count(&self, to_s: f64) -> Result<usize, AnimationError> {
+        let span_s = to_s - self.from_s;
+        let count = (span_s * self.fps / self.speedup + 1e-9).floor() + 1.0;
+        if count > MAX_FRAMES as f64 {
+            return Err(AnimationError::Frames {
+                count,
+                span_s: number_text(span_s),
+                fps: self.fps,
+                speedup: self.speedup,
+            });
+        }
+        Ok(count.max(1.0) as usize)
+    }
+}
+
 /// The simulated times of the frames: from `from` every speedup / fps seconds, as many
 /// as fit up to `to` (both ends included where the step divides the span):
-/// floor((to - from) fps / speedup) + 1 frames.
+/// floor((to - from) fps / speedup) + 1 frames, at most [`MAX_FRAMES`].
 pub fn frame_times(spec: &AnimationSpec, run_end_s: f64) -> Result<Vec<f64>, AnimationError> {
-    if !FPS_RANGE.contains(&spec.fps) {
-        return Err(AnimationError::Fps(spec.fps));
-    }
-    if !SPEEDUP_RANGE.contains(&spec.speedup) {
-        return Err(AnimationError::Speedup(spec.speedup));
-    }
+    spec.check(None)?;
     let to = spec.to_s.unwrap_or(run_end_s);
     let from = spec.from_s;
     if !(from.is_finite() && to.is_finite() && from >= 0.0 && to > from && to <= run_end_s + 1e-9) {
@@ -73,7 +130,7 @@ pub fn frame_times(spec: &AnimationSpec, run_end_s: f64) -> Result<Vec<f64>, Ani
         });
     }
     let step = spec.speedup / spec.fps;
-    let count = ((to - from) / step + 1e-9).floor() as usize + 1;
+    let count = spec.check_count(to)?;
     Ok((0..count).map(|k| from + k as f64 * step).collect())
 }
 
@@ -186,6 +243,33 @@ mod tests {
             frame_times(&spec(10.0, 0.5, 0.0, None), 10.0),
             Err(AnimationError::Speedup(_))
         ));
+        // An orders run of 100 000 s at 50 fps and x1: 5 000 001 frames, refused.
+        let message = frame_times(&spec(50.0, 1.0, 0.0, None), 100_000.0)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert_eq!(
+            message,
+            "the film would have 5000001 frames (100000 s at --fps 50 and --speedup 1); at most 10000: raise --speedup, lower --fps or film less with --from/--to"
+        );
+        assert_eq!(
+            frame_times(&spec(10.0, 1.0, 0.0, None), 999.9)
+                .map(|t| t.len())
+                .ok(),
+            Some(10_000)
+        );
+        let mut large = spec(1.0, 1000.0, 0.0, None);
+        large.size = (8192, 8192);
+        assert_eq!(
+            large
+                .check(None)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default(),
+            "--size 8192x8192 is 67108864 pixels a frame; a film's frames hold at most 8294400 (3840x2160)"
+        );
+        large.size = (3840, 2160);
+        assert!(large.check(Some(1e5)).is_ok());
         assert!(matches!(
             frame_times(&spec(10.0, 30.0, 50.0, Some(20.0)), 100.0),
             Err(AnimationError::Span { .. })

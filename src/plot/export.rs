@@ -56,6 +56,28 @@ pub fn png_bytes(
     encode_png(&image)
 }
 
+/// Figures side by side on one canvas, as PNG and SVG bytes (each only if asked for),
+/// for a caller that writes them itself.
+pub fn figure_bytes(
+    figures: &[Figure],
+    size: (u32, u32),
+    png: bool,
+    svg: bool,
+) -> Result<(Option<Vec<u8>>, Option<Vec<u8>>), RenderError> {
+    let placed = match figures {
+        [one] => layout(one, size.0, size.1),
+        many => layout_row(many, size.0, size.1),
+    };
+    let svg = svg.then(|| to_svg(&placed.scene).into_bytes());
+    let png = if png {
+        let mut renderer = OffscreenRenderer::new()?;
+        Some(png_bytes(&mut renderer, &placed)?)
+    } else {
+        None
+    };
+    Ok((png, svg))
+}
+
 /// Writes figures, side by side on one canvas, as PNG and/or SVG.
 pub fn write_figures(
     figures: &[Figure],
@@ -63,22 +85,18 @@ pub fn write_figures(
     png: Option<&Path>,
     svg: Option<&Path>,
 ) -> Result<(), ExportError> {
-    let placed = match figures {
-        [one] => layout(one, size.0, size.1),
-        many => layout_row(many, size.0, size.1),
-    };
+    let (png_data, svg_data) = figure_bytes(figures, size, png.is_some(), svg.is_some())?;
     let write = |path: &Path, bytes: &[u8]| {
         write_atomically(path, bytes).map_err(|source| ExportError::Write {
             path: path.to_path_buf(),
             source,
         })
     };
-    if let Some(path) = svg {
-        write(path, to_svg(&placed.scene).as_bytes())?;
+    if let (Some(path), Some(bytes)) = (svg, svg_data) {
+        write(path, &bytes)?;
     }
-    if let Some(path) = png {
-        let mut renderer = OffscreenRenderer::new()?;
-        write(path, &png_bytes(&mut renderer, &placed)?)?;
+    if let (Some(path), Some(bytes)) = (png, png_data) {
+        write(path, &bytes)?;
     }
     Ok(())
 }

@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use crate::atomic_write::write_atomically;
+use crate::bounded_read::read_to_string_bounded;
 use crate::ship::file::ShipFile;
 use crate::ship::validate::{Violation, validate};
 use crate::toml_source::{LocatedError, line_of_key_path, one_line, parse_toml};
@@ -74,13 +75,20 @@ pub fn parse_ship_file(text: &str, origin: &str) -> Result<ShipFile, ShipFileErr
     }
 }
 
-/// Reads, parses and validates the ship file at `path`.
+/// The largest ship file read: the bundled ones are under 20 KiB.
+pub const MAX_SHIP_FILE_BYTES: u64 = 1 << 20;
+
+/// Reads, parses and validates the ship file at `path`, refused unread above
+/// [`MAX_SHIP_FILE_BYTES`].
 pub fn load_ship_file(path: &Path) -> Result<ShipFile, ShipFileError> {
     let origin = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| ShipFileError::Read {
-        path: origin.clone(),
-        source,
-    })?;
+    let text =
+        read_to_string_bounded(path, MAX_SHIP_FILE_BYTES, "ship file").map_err(|source| {
+            ShipFileError::Read {
+                path: origin.clone(),
+                source,
+            }
+        })?;
     parse_ship_file(&text, &origin)
 }
 

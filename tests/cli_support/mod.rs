@@ -55,3 +55,35 @@ pub fn assert_one_line_error(args: &[&str], needle: &str) {
     one_line_error(args, None, needle);
     assert!(stdout.is_empty(), "{stdout}");
 }
+
+/// Like [`one_line_error`] in `dir`, but the command is killed, and the test fails,
+/// if it has not ended within `limit_s`: a check that must come before the work
+/// (hours of it) shows by ending at all.
+pub fn quick_one_line_error(args: &[&str], dir: &Path, limit_s: u64, needle: &str) -> String {
+    let out = quadrant_in(dir)
+        .args(args)
+        .timeout(std::time::Duration::from_secs(limit_s))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(
+        out.status.code().is_some_and(|c| c != 0),
+        "{args:?}: not refused within {limit_s} s ({:?}): {stderr}",
+        out.status
+    );
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    assert!(stderr.starts_with("error: "), "{stderr}");
+    assert!(stderr.contains(needle), "{args:?}: {stderr}");
+    stderr
+}
+
+/// The bundled tanker's file, copied into `dir` as `name`.
+pub fn tanker_copy(dir: &Path, name: &str) -> std::path::PathBuf {
+    let path = dir.join(name);
+    std::fs::copy(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/tanker.toml"),
+        &path,
+    )
+    .unwrap();
+    path
+}

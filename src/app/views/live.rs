@@ -101,6 +101,8 @@ impl LiveView {
                     (self.start_time_s.take(), session.editor.maneuver())
                 {
                     run.paused = true;
+                    let until_s =
+                        crate::live::hand_over_time_s(&schedule, session.duration_s, until_s);
                     if let Err(e) = run.follow(&schedule, until_s) {
                         self.message = Some(e.to_string());
                     }
