@@ -50,7 +50,7 @@ impl Row {
 }
 
 /// How far a value lies from the paper's: the colours of the last column. The bounds
-/// are the validation's targets (README): a median error within 1 %, and no cell
+/// are the validation's targets (docs/validation.md): a median error within 1 %, and no cell
 /// beyond 3 % in Table 5 (4 % in Table 4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Deviation {
