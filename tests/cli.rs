@@ -733,6 +733,11 @@ fn ship_and_orders_files_are_refused_above_their_size_unread() {
         help.contains("at most 1 MiB") && help.contains("at most 4 MiB"),
         "{help}"
     );
+    assert!(help.contains("at most 1 000 000 rows"), "{help}");
+    let (_, help, _) = output(&["montecarlo", "--help"]);
+    assert!(help.contains("1 to 100 000"), "{help}");
+    let (_, help, _) = output(&["plot", "--help"]);
+    assert!(help.contains("64 to 8192 a side"), "{help}");
 }
 
 #[cfg(feature = "plot")]

@@ -122,6 +122,7 @@ impl ManeuverArg {
     }
 
     /// The run's end where it is fixed before the run: an orders file's duration.
+    #[cfg(feature = "plot")]
     fn known_duration_s(&self) -> Option<f64> {
         match &self.maneuver {
             quadrant::maneuver::Maneuver::Orders(schedule) => schedule.duration_s,
@@ -229,10 +230,9 @@ fn figure_outputs(
     png: Option<outputs::Output>,
     svg: Option<outputs::Output>,
 ) -> Result<(), String> {
-    let (png_bytes, svg_bytes) =
-        quadrant::plot::export::figure_bytes(figures, size, png.is_some(), svg.is_some())
-            .map_err(|e| e.to_string())?;
-    for (output, bytes) in [(png, png_bytes), (svg, svg_bytes)] {
+    let bytes = quadrant::plot::export::figure_bytes(figures, size, png.is_some(), svg.is_some())
+        .map_err(|e| e.to_string())?;
+    for (output, bytes) in [(png, bytes.png), (svg, bytes.svg)] {
         if let (Some(output), Some(bytes)) = (output, bytes) {
             outputs.set(output, bytes);
         }

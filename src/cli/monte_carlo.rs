@@ -69,7 +69,7 @@ pub struct MonteCarloArgs {
     /// ... and as SVG.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
-    /// Canvas size of the figure in pixels.
+    /// Canvas size of the figure in pixels, 64 to 8192 a side.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "WxH", default_value = "1800x700", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),

@@ -34,7 +34,7 @@ pub struct PlotArgs {
     /// Also write it as SVG.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
-    /// Canvas size in pixels.
+    /// Canvas size in pixels, 64 to 8192 a side.
     #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = parse_size)]
     size: (u32, u32),
 }

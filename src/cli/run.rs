@@ -57,7 +57,7 @@ pub struct RunArgs {
     #[cfg(feature = "plot")]
     #[arg(long = "whole-run")]
     whole_run: bool,
-    /// Canvas size of the plot in pixels.
+    /// Canvas size of the plot in pixels, 64 to 8192 a side.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "WxH", default_value = "1800x900", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),

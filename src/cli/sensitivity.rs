@@ -61,11 +61,11 @@ pub struct SensitivityArgs {
     /// ... and as SVG.
     #[arg(long, value_name = "FILE")]
     svg: Option<PathBuf>,
-    /// Rows in the chart: the coefficients with the largest effects.
+    /// Rows in the chart (1 to 200): the coefficients with the largest effects.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "N", default_value_t = 20, value_parser = clap::value_parser!(u16).range(1..=200))]
     bars: u16,
-    /// Canvas size of the chart in pixels.
+    /// Canvas size of the chart in pixels, 64 to 8192 a side.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),

@@ -31,7 +31,7 @@ pub struct TrialsArgs {
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "FILE.svg|FILE.png", value_parser = parse_report_path)]
     report: Option<PathBuf>,
-    /// Canvas size of the report in pixels.
+    /// Canvas size of the report in pixels, 64 to 8192 a side.
     #[cfg(feature = "plot")]
     #[arg(long, value_name = "WxH", default_value = "2400x1400", value_parser = quadrant::plot::export::parse_size)]
     size: (u32, u32),

@@ -56,6 +56,13 @@ pub fn png_bytes(
     encode_png(&image)
 }
 
+/// A figure's PNG and SVG files, each only if asked for.
+#[derive(Debug, Default)]
+pub struct FigureBytes {
+    pub png: Option<Vec<u8>>,
+    pub svg: Option<Vec<u8>>,
+}
+
 /// Figures side by side on one canvas, as PNG and SVG bytes (each only if asked for),
 /// for a caller that writes them itself.
 pub fn figure_bytes(
@@ -63,7 +70,7 @@ pub fn figure_bytes(
     size: (u32, u32),
     png: bool,
     svg: bool,
-) -> Result<(Option<Vec<u8>>, Option<Vec<u8>>), RenderError> {
+) -> Result<FigureBytes, RenderError> {
     let placed = match figures {
         [one] => layout(one, size.0, size.1),
         many => layout_row(many, size.0, size.1),
@@ -75,7 +82,7 @@ pub fn figure_bytes(
     } else {
         None
     };
-    Ok((png, svg))
+    Ok(FigureBytes { png, svg })
 }
 
 /// Writes figures, side by side on one canvas, as PNG and/or SVG.
@@ -85,17 +92,17 @@ pub fn write_figures(
     png: Option<&Path>,
     svg: Option<&Path>,
 ) -> Result<(), ExportError> {
-    let (png_data, svg_data) = figure_bytes(figures, size, png.is_some(), svg.is_some())?;
+    let bytes = figure_bytes(figures, size, png.is_some(), svg.is_some())?;
     let write = |path: &Path, bytes: &[u8]| {
         write_atomically(path, bytes).map_err(|source| ExportError::Write {
             path: path.to_path_buf(),
             source,
         })
     };
-    if let (Some(path), Some(bytes)) = (svg, svg_data) {
+    if let (Some(path), Some(bytes)) = (svg, bytes.svg) {
         write(path, &bytes)?;
     }
-    if let (Some(path), Some(bytes)) = (png, png_data) {
+    if let (Some(path), Some(bytes)) = (png, bytes.png) {
         write(path, &bytes)?;
     }
     Ok(())
