@@ -862,6 +862,27 @@ fn an_unwritable_output_is_refused_before_the_first_simulation() {
         20,
         "error: --gif /nonexistent/l.gif: cannot write: No such file or directory",
     );
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let ro = dir.path().join("ro.csv");
+        std::fs::write(&ro, "kept\n").unwrap();
+        std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o444)).unwrap();
+        cli_support::one_line_error(
+            &[
+                "run",
+                "--condition",
+                "csrs",
+                "--maneuver",
+                "turning:-35",
+                "--csv",
+                "ro.csv",
+            ],
+            Some(dir.path()),
+            "error: --csv ro.csv: the file is read-only",
+        );
+        assert_eq!(std::fs::read_to_string(&ro).unwrap(), "kept\n");
+    }
     std::fs::create_dir(dir.path().join("out")).unwrap();
     cli_support::one_line_error(
         &[
@@ -1013,6 +1034,31 @@ fn a_dash_is_standard_output_and_a_device_is_written_not_replaced() {
         Some(dir.path()),
         "error: --csv and --json both write to standard output; send one of them to a file",
     );
+    // A symbolic link keeps its link; the file it points to is replaced.
+    #[cfg(unix)]
+    {
+        std::fs::write(dir.path().join("real.csv"), "old\n").unwrap();
+        std::os::unix::fs::symlink("real.csv", dir.path().join("link.csv")).unwrap();
+        let (code, _, stderr) = cli_support::output_in(
+            dir.path(),
+            &[
+                "run",
+                "--condition",
+                "csrs",
+                "--maneuver",
+                "turning:-35",
+                "--duration",
+                "20",
+                "--csv",
+                "link.csv",
+            ],
+        );
+        assert_eq!((code, stderr.as_str()), (0, ""));
+        let link = std::fs::symlink_metadata(dir.path().join("link.csv")).unwrap();
+        assert!(link.file_type().is_symlink());
+        let real = std::fs::read_to_string(dir.path().join("real.csv")).unwrap();
+        assert!(real.starts_with("t_s,"), "{real}");
+    }
     // A named pipe (as /dev/stdout is under `| head`) is written through, not renamed
     // over: a rename would leave a regular file in its place.
     #[cfg(unix)]
