@@ -158,3 +158,29 @@ fn the_keys_stay_the_bridges_after_a_click_on_the_wheel_or_the_telegraph() {
     press(&mut harness, Key::ArrowLeft);
     assert_eq!(ordered_helm_deg(&harness), clicked);
 }
+
+/// `gui --view live --maneuver orders:assets/orders/con_the_tanker.toml --time 1e12`:
+/// the con is handed over at the file's end, 900 s, as `--help` says ("clamped to the
+/// run"), without a message, rather than at the last order with "the live session has
+/// reached the longest run".
+#[test]
+fn a_hand_over_time_past_the_run_is_clamped_to_the_run() {
+    let options = GuiOptions {
+        maneuver: Some(Maneuver::parse("orders:assets/orders/con_the_tanker.toml").unwrap()),
+        view: Some(View::Live),
+        time_s: Some(1e12),
+        ..GuiOptions::default()
+    };
+    let app = QuadrantApp::from_options(&options).unwrap();
+    let mut harness = Harness::builder()
+        .with_size(eframe::egui::vec2(1280.0, 800.0))
+        .wgpu()
+        .build_eframe(move |cc| app.with_window_samples(1).attach(cc));
+    harness.state_mut().session.wait();
+    harness.run_steps(2);
+    let live = harness.state().live();
+    assert_eq!(live.message, None);
+    let run = live.run.as_ref().expect("the view starts a session");
+    assert_eq!(run.time_s(), 900.0);
+    assert!(run.paused, "handed over paused");
+}
