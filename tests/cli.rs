@@ -862,6 +862,14 @@ fn an_unwritable_output_is_refused_before_the_first_simulation() {
         20,
         "error: --gif /nonexistent/l.gif: cannot write: No such file or directory",
     );
+    // The app's screenshot too, before any window opens.
+    #[cfg(feature = "app")]
+    cli_support::quick_one_line_error(
+        &["gui", "--screenshot", "/nonexistent/s.png"],
+        dir.path(),
+        20,
+        "error: --screenshot /nonexistent/s.png: cannot write: No such file or directory",
+    );
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
