@@ -10,7 +10,6 @@
 
 mod common;
 
-use assert_cmd::Command;
 use quadrant::condition::Condition;
 use quadrant::live::LiveRun;
 use quadrant::machinery::telegraph::Notch;
@@ -45,20 +44,44 @@ fn conned(condition: Condition) -> LiveRun {
     live
 }
 
-/// The last row's x0_m and y0_m of the run's CSV.
-fn replayed_end(orders: &std::path::Path, condition: &str, csv: &std::path::Path) -> [f64; 2] {
-    let mut command = Command::cargo_bin("quadrant").unwrap();
-    command.current_dir(env!("CARGO_MANIFEST_DIR"));
-    let maneuver = format!("orders:{}", orders.display());
-    let out = command
-        .args(["run", "--condition", condition, "--maneuver", &maneuver])
-        .arg("--csv")
-        .arg(csv)
+/// The `# Replay: ` line of a saved orders file.
+fn replay_line(text: &str) -> String {
+    text.lines()
+        .find_map(|l| l.strip_prefix("# Replay: "))
+        .unwrap_or_else(|| panic!("no replay line in\n{text}"))
+        .to_owned()
+}
+
+/// Runs `line` in bash as written, with `--csv CSV` added and the binary under test
+/// as `quadrant` on the PATH, and returns the last row's x0_m and y0_m.
+fn replayed_end(line: &str, csv: &std::path::Path) -> [f64; 2] {
+    let binary = assert_cmd::cargo::cargo_bin("quadrant");
+    let bin_dir = binary.parent().unwrap();
+    let path = format!(
+        "{}:{}",
+        bin_dir.display(),
+        std::env::var("PATH").unwrap_or_default()
+    );
+    let syntax = std::process::Command::new("bash")
+        .args(["-n", "-c", line])
+        .output()
+        .unwrap();
+    assert!(
+        syntax.status.success(),
+        "bash -n rejects {line}: {}",
+        String::from_utf8_lossy(&syntax.stderr)
+    );
+    let csv_word = format!("'{}'", csv.display());
+    let out = std::process::Command::new("bash")
+        .arg("-c")
+        .arg(format!("{line} --csv {csv_word}"))
+        .env("PATH", path)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
     assert!(
         out.status.success(),
-        "{}",
+        "{line}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
     let text = std::fs::read_to_string(csv).unwrap();
@@ -72,20 +95,35 @@ fn replayed_end(orders: &std::path::Path, condition: &str, csv: &std::path::Path
 }
 
 #[test]
-fn a_saved_session_replays_through_run_to_the_same_position() {
+fn a_saved_sessions_replay_line_runs_in_bash_as_written_to_the_same_position() {
     let dir = tempfile::tempdir().unwrap();
-    for (condition, name) in [(Condition::Csrs, "csrs"), (Condition::Cprs, "cprs")] {
+    // A folder whose name a shell would split and expand: the line must quote it.
+    let spaced = dir.path().join("Lecture 3 (it's $HOME)");
+    std::fs::create_dir(&spaced).unwrap();
+    let ship_copy = spaced.join("my tanker.toml");
+    std::fs::copy(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/tanker.toml"),
+        &ship_copy,
+    )
+    .unwrap();
+    let ship_copy = ship_copy.display().to_string();
+    for (condition, name, ship_origin) in [
+        (Condition::Csrs, "csrs", quadrant::ship::io::BUNDLED_TANKER),
+        (Condition::Cprs, "cprs", ship_copy.as_str()),
+    ] {
         let live = conned(condition);
-        let path = dir.path().join(format!("session_{name}.toml"));
-        live.save(&path, "ships/tanker.toml").unwrap();
+        let path = spaced.join(format!("session {name}.toml"));
+        live.save(&path, ship_origin).unwrap();
         let text = std::fs::read_to_string(&path).unwrap();
-        assert!(text.contains(&format!("--condition {name}")), "{text}");
         assert_eq!(text.matches("[[order]]").count(), 4, "{text}");
-        let [x, y] = replayed_end(&path, name, &dir.path().join("run.csv"));
+        let line = replay_line(&text);
+        assert!(line.contains(&format!("--condition {name}")), "{line}");
+        assert!(!line.contains("bundled"), "{line}");
+        let [x, y] = replayed_end(&line, &dir.path().join("run.csv"));
         let present = live.present().state;
         let gap = (x - present.x0_m).hypot(y - present.y0_m);
         eprintln!(
-            "{name}: live ends at ({:.6}, {:.6}) m after {:.2} s, the replay {gap:.3e} m from it",
+            "{name}: `{line}`: live ends at ({:.6}, {:.6}) m after {:.2} s, the replay {gap:.3e} m from it",
             present.x0_m,
             present.y0_m,
             live.time_s()

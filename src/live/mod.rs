@@ -15,6 +15,8 @@
 
 pub mod record;
 
+use std::path::Path;
+
 use thiserror::Error;
 
 use crate::condition::{Condition, EngineControl};
@@ -30,6 +32,11 @@ pub use record::RecordedOrder;
 
 /// One notch of the wheel: the helm moves by this much per key press.
 pub const HELM_STEP_DEG: f64 = 5.0;
+/// Hard over, as the bridge's shift + arrow orders it: the rudder angle of the
+/// standard trials' turning circle (IMO MSC.137(76), 2002, 5.3.1; `trials.rs`'s
+/// `TURNING_RUDDER_DEG`) and of docs/teaching.md. The gear's own limit (40 deg for the
+/// tanker) stays the end of the wheel's slider.
+pub const HARD_OVER_DEG: f64 = 35.0;
 /// The warp factors offered (simulated seconds per second).
 pub const WARPS: [f64; 6] = [1.0, 2.0, 5.0, 10.0, 30.0, 60.0];
 /// The default horizon of the predicted track.
@@ -259,9 +266,15 @@ impl LiveRun {
         self.orders.push(order);
     }
 
-    /// The largest helm the gear takes, in degrees (rounded to a millionth).
-    pub fn hard_over_deg(&self) -> f64 {
+    /// The largest helm the gear takes, in degrees (rounded to a millionth): the end
+    /// of the wheel.
+    pub fn helm_limit_deg(&self) -> f64 {
         (self.ship.steering_gear.max_angle_rad.to_degrees() * 1e6).round() / 1e6
+    }
+
+    /// Hard over: [`HARD_OVER_DEG`], or the gear's limit where that is smaller.
+    pub fn hard_over_deg(&self) -> f64 {
+        HARD_OVER_DEG.min(self.helm_limit_deg())
     }
 
     /// Orders the helm (positive to port), held within the gear's limit; the same
@@ -270,7 +283,7 @@ impl LiveRun {
         if !helm_deg.is_finite() {
             return;
         }
-        let max = self.hard_over_deg();
+        let max = self.helm_limit_deg();
         let helm_deg = helm_deg.clamp(-max, max);
         if helm_deg == self.helm_deg {
             return;
@@ -323,39 +336,40 @@ impl LiveRun {
         Ok(simulator.into_history())
     }
 
-    /// The lines that head the saved orders file: what it is and how to replay it.
-    pub fn header(&self, ship_origin: &str) -> Vec<String> {
+    /// The lines that head the saved orders file: what it is and how to replay it
+    /// (a command that bash runs as written, the file at `orders_path`).
+    pub fn header(&self, ship_origin: &str, orders_path: &Path) -> Vec<String> {
+        let speed_kn = m_s_to_knots(self.approach_speed_m_s);
+        let condition = self.condition.name().to_lowercase();
         vec![
             format!(
-                "Recorded in Quadrant's live mode: {}, condition {}, approach speed {} kn.",
-                self.ship.name,
-                self.condition,
-                m_s_to_knots(self.approach_speed_m_s)
+                "Recorded in Quadrant's live mode: {}, condition {}, approach speed {speed_kn} kn.",
+                self.ship.name, self.condition,
             ),
             format!(
-                "Replay: quadrant run --ship {ship_origin} --condition {} --speed-kn {} --maneuver orders:THIS_FILE",
-                self.condition.name().to_lowercase(),
-                m_s_to_knots(self.approach_speed_m_s)
+                "Replay: {}",
+                record::replay_command(ship_origin, &condition, speed_kn, orders_path)
             ),
         ]
     }
 
-    /// The session as an orders file up to the present.
-    pub fn orders_file(&self, ship_origin: &str) -> Result<String, LiveError> {
+    /// The session up to the present as an orders file that will lie at `orders_path`.
+    pub fn orders_file(&self, ship_origin: &str, orders_path: &Path) -> Result<String, LiveError> {
         if self.time_s() <= 0.0 {
             return Err(LiveError::NothingToSave);
         }
-        record::orders_file_text(&self.header(ship_origin), self.time_s(), &self.orders).map_err(
-            |e| LiveError::Write {
-                path: String::new(),
+        let header = self.header(ship_origin, orders_path);
+        record::orders_file_text(&header, self.time_s(), &self.orders).map_err(|e| {
+            LiveError::Write {
+                path: orders_path.display().to_string(),
                 message: e.to_string(),
-            },
-        )
+            }
+        })
     }
 
     /// Saves the session as an orders file, atomically.
-    pub fn save(&self, path: &std::path::Path, ship_origin: &str) -> Result<(), LiveError> {
-        let text = self.orders_file(ship_origin)?;
+    pub fn save(&self, path: &Path, ship_origin: &str) -> Result<(), LiveError> {
+        let text = self.orders_file(ship_origin, path)?;
         crate::atomic_write::write_atomically(path, text.as_bytes()).map_err(|e| LiveError::Write {
             path: path.display().to_string(),
             message: e.to_string(),

@@ -3,9 +3,12 @@
 //! Each order keeps the file's units (degrees, RPM) and is given to the simulator
 //! through the same conversions as the file's parser, so the replay repeats it.
 
+use std::path::Path;
+
 use serde::Serialize;
 
 use crate::maneuver::orders::{EngineOrder, Order};
+use crate::ship::io::{BUNDLED_SHIPS, BUNDLED_TANKER};
 use crate::units::{rpm_to_rps, rps_to_rpm};
 
 /// One order of the session, in the orders file's units.
@@ -101,10 +104,78 @@ pub fn orders_file_text(
     Ok(text)
 }
 
+/// The `quadrant run` command that replays the orders file at `orders_path`, as one
+/// line that bash runs as written: every path quoted where it needs to be. The
+/// bundled tanker is the command line's default ship, so its line has no `--ship`;
+/// another bundled ship is named by its file in the repository (`ships/...`), which
+/// the command reads from the repository's root.
+pub fn replay_command(
+    ship_origin: &str,
+    condition: &str,
+    speed_kn: f64,
+    orders_path: &Path,
+) -> String {
+    let mut words = vec!["quadrant".to_owned(), "run".to_owned()];
+    if ship_origin != BUNDLED_TANKER {
+        let bundled = BUNDLED_SHIPS
+            .iter()
+            .find(|(name, _)| *name == ship_origin)
+            .and_then(|(name, _)| name.split_once(" (bundled"))
+            .map(|(file, _)| file);
+        words.push("--ship".to_owned());
+        words.push(shell_word(bundled.unwrap_or(ship_origin)));
+    }
+    words.extend([
+        "--condition".to_owned(),
+        shell_word(condition),
+        "--speed-kn".to_owned(),
+        shell_word(&speed_kn.to_string()),
+        "--maneuver".to_owned(),
+        shell_word(&format!("orders:{}", orders_path.display())),
+    ]);
+    words.join(" ")
+}
+
+/// `text` as one word of a POSIX shell (bash, sh): as it is where it holds only
+/// characters no shell treats specially, else in single quotes (a quote inside as
+/// `'\''`).
+pub fn shell_word(text: &str) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "_-.,/:=+@%".contains(c);
+    if !text.is_empty() && text.chars().all(plain) {
+        text.to_owned()
+    } else {
+        format!("'{}'", text.replace('\'', "'\\''"))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::maneuver::orders::OrderSchedule;
+
+    #[test]
+    fn the_replay_line_quotes_what_a_shell_would_split_and_names_bundled_ships_as_the_cli_does() {
+        let path = Path::new("/home/a b/it's.toml");
+        assert_eq!(
+            replay_command(BUNDLED_TANKER, "csrs", 15.0, path),
+            "quadrant run --condition csrs --speed-kn 15 --maneuver 'orders:/home/a b/it'\\''s.toml'"
+        );
+        assert_eq!(
+            replay_command(
+                crate::ship::io::BUNDLED_CONTAINER,
+                "cprs",
+                22.5,
+                Path::new("s.toml")
+            ),
+            "quadrant run --ship ships/container.toml --condition cprs --speed-kn 22.5 --maneuver orders:s.toml"
+        );
+        assert_eq!(
+            replay_command("my ships/t(2).toml", "cprm", 7.25, Path::new("s.toml")),
+            "quadrant run --ship 'my ships/t(2).toml' --condition cprm --speed-kn 7.25 --maneuver orders:s.toml"
+        );
+        assert_eq!(shell_word(""), "''");
+        assert_eq!(shell_word("a$b"), "'a$b'");
+    }
 
     #[test]
     fn a_written_file_parses_back_to_the_same_orders() {

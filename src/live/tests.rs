@@ -150,7 +150,7 @@ fn a_saved_session_replays_to_the_same_position() {
     let live = conned_session();
     let end_s = live.time_s();
     assert!(end_s > 500.0, "{end_s}");
-    let text = ok(live.orders_file("ships/tanker.toml"));
+    let text = ok(live.orders_file("ships/tanker.toml", Path::new("session.toml")));
     assert!(text.contains("--condition csrs"), "{text}");
     let run = replay(&live, &text, None);
     let Some(last) = run.history.last() else {
@@ -173,7 +173,7 @@ fn the_prediction_is_the_run_of_the_present_orders_over_the_horizon() {
     let live = conned_session();
     let horizon_s = 240.0;
     let prediction = ok(live.prediction(horizon_s));
-    let text = ok(live.orders_file("ships/tanker.toml"));
+    let text = ok(live.orders_file("ships/tanker.toml", Path::new("session.toml")));
     let run = replay(&live, &text, Some(live.time_s() + horizon_s));
     let (Some(predicted), Some(replayed)) = (prediction.last(), run.history.last()) else {
         panic!("no samples");
@@ -213,7 +213,7 @@ fn an_order_changes_the_prediction() {
 fn nothing_to_save_before_time_moves() {
     let live = tanker_live(Condition::Csrs);
     assert!(matches!(
-        live.orders_file("x.toml"),
+        live.orders_file("x.toml", Path::new("session.toml")),
         Err(LiveError::NothingToSave)
     ));
 }
@@ -221,7 +221,7 @@ fn nothing_to_save_before_time_moves() {
 #[test]
 fn following_a_schedule_takes_the_con_where_its_replay_stands() {
     let live = conned_session();
-    let text = ok(live.orders_file("ships/tanker.toml"));
+    let text = ok(live.orders_file("ships/tanker.toml", Path::new("session.toml")));
     let schedule = match OrderSchedule::parse(&text, "live.toml") {
         Ok(schedule) => schedule,
         Err(e) => panic!("{e}"),
@@ -240,4 +240,15 @@ fn following_a_schedule_takes_the_con_where_its_replay_stands() {
         .last()
         .map(|s| distance_m(&s.state, &follower.present().state));
     assert!(gap.is_some_and(|g| g < 1e-6), "{gap:?}");
+}
+
+#[test]
+fn hard_over_is_the_trials_35_deg_and_the_wheel_reaches_the_gears_limit() {
+    let mut live = tanker_live(Condition::Csrs);
+    assert_eq!(live.hard_over_deg(), crate::trials::TURNING_RUDDER_DEG);
+    assert_eq!(live.helm_limit_deg(), 40.0);
+    live.order_helm_deg(-live.hard_over_deg());
+    assert_eq!(live.ordered_helm_deg(), -35.0);
+    live.order_helm_deg(55.0);
+    assert_eq!(live.ordered_helm_deg(), 40.0);
 }

@@ -67,9 +67,14 @@ fn keys_move_the_helm_and_the_telegraph_and_the_rudder_follows_at_the_gear_rate(
         (executed - expected).abs() < 1e-6,
         "executed {executed} deg after {elapsed} s, expected {expected}"
     );
-    // Shift + left: hard over to port; 0: midships.
+    // Shift + left: hard over to port, the trials' 35 deg (the gear's limit, 40 deg,
+    // stays the wheel's end); shift + right: hard over to starboard; 0: midships.
     harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowLeft);
     harness.run_steps(1);
+    assert_eq!(ordered_helm_deg(&harness), 35.0);
+    harness.key_press_modifiers(Modifiers::SHIFT, Key::ArrowRight);
+    harness.run_steps(1);
+    assert_eq!(ordered_helm_deg(&harness), -35.0);
     assert_eq!(
         harness
             .state()
@@ -77,7 +82,7 @@ fn keys_move_the_helm_and_the_telegraph_and_the_rudder_follows_at_the_gear_rate(
             .run
             .as_ref()
             .unwrap()
-            .ordered_helm_deg(),
+            .helm_limit_deg(),
         40.0
     );
     press(&mut harness, Key::Num0);

@@ -208,15 +208,19 @@ impl LiveView {
             return;
         };
         ui.horizontal_wrapped(|ui| {
-            let hard = run.hard_over_deg();
+            // The wheel reaches the gear's limit; the keys' hard over is 35 deg.
+            let limit = run.helm_limit_deg();
             let mut helm = run.ordered_helm_deg();
             let wheel = ui
                 .add(
-                    egui::Slider::new(&mut helm, -hard..=hard)
+                    egui::Slider::new(&mut helm, -limit..=limit)
                         .text("helm (deg, + port)")
                         .step_by(1.0),
                 )
-                .on_hover_text("left/right arrows: 5 deg; shift: hard over; 0: midships");
+                .on_hover_text(format!(
+                    "left/right arrows: 5 deg; shift: hard over ({} deg); 0: midships",
+                    run.hard_over_deg()
+                ));
             if wheel.changed() {
                 run.order_helm_deg(helm);
             }
