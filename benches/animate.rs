@@ -26,6 +26,7 @@ fn animate(c: &mut Criterion) {
         speedup: 30.0,
         from_s: 0.0,
         to_s: None,
+        font_scale: 1.0,
     };
     let mut group = c.benchmark_group("animate");
     group.sample_size(10);

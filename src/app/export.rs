@@ -58,6 +58,7 @@ pub const PLAYBACK_GIF: crate::plot::animation::AnimationSpec =
         speedup: 30.0,
         from_s: 0.0,
         to_s: None,
+        font_scale: 1.0,
     };
 
 /// The edited run's playback (the file's run as its ghost) as a GIF at

@@ -6,12 +6,14 @@ use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::plot::run_label;
+use super::plot::{edits_against_bundled, run_label};
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use quadrant::coefficients::edits::legend_note;
 use quadrant::condition::Condition;
 use quadrant::maneuver::{RunSetup, simulate};
+use quadrant::model::ship::Ship;
 use quadrant::plot::animation::{AnimationSpec, write_gif};
-use quadrant::plot::export::parse_size;
+use quadrant::plot::export::{parse_font_scale, parse_size};
 use quadrant::plot::figures::LabelledRun;
 
 /// The defaults make a file for slides: 960x540 (16:9), 10 frames per second, 30
@@ -48,20 +50,31 @@ pub struct AnimateArgs {
     /// Last instant filmed (default: the run's end).
     #[arg(long = "to", value_name = "T1")]
     to_s: Option<f64>,
+    /// Text size, times the size the frame gives (0.5 to 4).
+    #[arg(long = "font-scale", value_name = "F", default_value_t = 1.0, value_parser = parse_font_scale)]
+    font_scale: f64,
 }
 
 pub fn run(args: AnimateArgs) -> Result<String, String> {
-    let ship = args.ship.load()?;
+    // The file as written (no --speed-kn) names the edits; the ship is as always.
+    let file = super::load_ship_file_or_tanker(args.ship.ship.as_deref())?;
+    let ship = Ship::from_file(&file);
     let mut setup = RunSetup::new(&ship, args.condition, args.maneuver.maneuver.clone());
     setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
     let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", args.maneuver.spec))?;
-    let labelled = LabelledRun::new(run_label(&args.maneuver.spec, &run), &run);
+    // A film of an edited ship says so in its run's label.
+    let mut label = run_label(&args.maneuver.spec, &run);
+    if let Some(note) = legend_note(&edits_against_bundled(&file)) {
+        label = format!("{label}; {note}");
+    }
+    let labelled = LabelledRun::new(label, &run);
     let spec = AnimationSpec {
         size: args.size,
         fps: args.fps,
         speedup: args.speedup,
         from_s: args.from_s,
         to_s: args.to_s,
+        font_scale: args.font_scale,
     };
     // Hidden where stderr is no terminal (indicatif draws nothing there).
     let bar = ProgressBar::new(0);

@@ -3,10 +3,16 @@
 use std::path::PathBuf;
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
+use quadrant::coefficients::edits::{Edit, caption, edits, legend_note};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{ManeuverRun, RunSetup, simulate};
-use quadrant::plot::export::{parse_size, write_figures};
+use quadrant::model::ship::Ship;
+use quadrant::plot::export::{parse_font_scale, parse_size, write_figures_scaled};
+use quadrant::plot::figure::Figure;
 use quadrant::plot::figures::{Extent, FigureName, LabelledRun, build};
+use quadrant::plot::layout::layout_export;
+use quadrant::ship::file::ShipFile;
+use quadrant::ship::io::{BUNDLED_SHIPS, bundled_ship, load_ship_file};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
@@ -37,6 +43,105 @@ pub struct PlotArgs {
     /// Canvas size in pixels.
     #[arg(long, value_name = "WxH", default_value = "1200x800", value_parser = parse_size)]
     size: (u32, u32),
+    /// Text size, times the size the canvas gives (0.5 to 4).
+    #[arg(long = "font-scale", value_name = "F", default_value_t = 1.0, value_parser = parse_font_scale)]
+    font_scale: f64,
+    /// The x axis of every panel from LO to HI (in its unit, e.g. 0,600 s).
+    #[arg(long, value_name = "LO,HI", value_parser = parse_limits, allow_hyphen_values = true)]
+    xlim: Option<[f64; 2]>,
+    /// The y axis of every panel from LO to HI (e.g. -10,20 MN).
+    #[arg(long, value_name = "LO,HI", value_parser = parse_limits, allow_hyphen_values = true)]
+    ylim: Option<[f64; 2]>,
+    /// Another ship file: its runs of the same maneuvers are made but not drawn, and
+    /// every panel's axes cover both, so that this figure and the one of that ship
+    /// (made with --match naming this one) share their axes side by side.
+    #[arg(long = "match", value_name = "FILE")]
+    match_ship: Option<PathBuf>,
+}
+
+/// Parses axis limits `LO,HI` with LO < HI.
+fn parse_limits(text: &str) -> Result<[f64; 2], String> {
+    let invalid = || format!("`{text}` is not LO,HI with LO < HI, e.g. -10,20");
+    let (lo, hi) = text.split_once(',').ok_or_else(invalid)?;
+    let lo: f64 = lo.trim().parse().map_err(|_| invalid())?;
+    let hi: f64 = hi.trim().parse().map_err(|_| invalid())?;
+    if lo.is_finite() && hi.is_finite() && lo < hi {
+        Ok([lo, hi])
+    } else {
+        Err(invalid())
+    }
+}
+
+/// What `file` changes against the bundled ship of the same name (a copy of the
+/// tanker with k_LR set to 0, say); empty for any other ship.
+pub(super) fn edits_against_bundled(file: &ShipFile) -> Vec<Edit> {
+    BUNDLED_SHIPS
+        .iter()
+        .filter_map(|(name, _)| bundled_ship(name)?.ok())
+        .find(|bundled| bundled.name == file.name)
+        .map(|bundled| edits(&bundled, file))
+        .unwrap_or_default()
+}
+
+/// Names the edits in the figure's title (as a legend would) and lists them all in
+/// its caption.
+pub(super) fn name_edits(figure: &mut Figure, edits: &[Edit]) {
+    if let Some(note) = legend_note(edits) {
+        figure.title = format!("{}; {note}", figure.title);
+    }
+    if let Some(caption) = caption(edits)
+        && figure.caption.is_empty()
+    {
+        figure.caption = caption;
+    }
+}
+
+/// The union of two ranges.
+fn union(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0].min(b[0]), a[1].max(b[1])]
+}
+
+/// Fixes every panel's axes to cover its own ranges and those of the same panel of
+/// `other`, each as the layout fits it at the export's size.
+fn share_ranges(figure: &mut Figure, other: &Figure, args: &PlotArgs) -> Result<(), String> {
+    let (w, h) = args.size;
+    let own = layout_export(std::slice::from_ref(figure), w, h, args.font_scale).panels;
+    let theirs = layout_export(std::slice::from_ref(other), w, h, args.font_scale).panels;
+    if own.len() != figure.panels.len() || theirs.len() != own.len() {
+        return Err(format!(
+            "--match: the two figures do not have the same panels at {w}x{h}; give a larger --size"
+        ));
+    }
+    for (panel, (a, b)) in figure.panels.iter_mut().zip(own.iter().zip(&theirs)) {
+        panel.x.range = Some(union(a.x_range, b.x_range));
+        panel.y.range = Some(union(a.y_range, b.y_range));
+    }
+    Ok(())
+}
+
+/// The runs of the command's maneuvers on `ship`.
+fn runs_of(args: &PlotArgs, ship: &Ship, condition: Condition) -> Result<Vec<ManeuverRun>, String> {
+    let mut runs = Vec::new();
+    for arg in &args.maneuver {
+        let mut setup = RunSetup::new(ship, condition, arg.maneuver.clone());
+        setup.approach_speed_m_s = args.ship.approach_speed_m_s(ship);
+        setup.duration_s = super::check_duration(args.duration)?;
+        let run = simulate(ship, &setup).map_err(|e| format!("{}: {e}", arg.spec))?;
+        runs.push(run);
+    }
+    Ok(runs)
+}
+
+/// The figure of `runs` on `ship`.
+fn figure_of(args: &PlotArgs, ship: &Ship, runs: &[ManeuverRun]) -> Figure {
+    let labelled: Vec<LabelledRun> = runs
+        .iter()
+        .zip(&args.maneuver)
+        .map(|(run, arg)| {
+            LabelledRun::new(run_label(&arg.spec, run), run).with_extent(extent(args.whole_run))
+        })
+        .collect();
+    build(args.figure, ship, &labelled)
 }
 
 /// The extent `--whole-run` selects.
@@ -54,7 +159,9 @@ pub fn run_label(spec: &str, run: &ManeuverRun) -> String {
 }
 
 pub fn run(args: PlotArgs) -> Result<String, String> {
-    let ship = args.ship.load()?;
+    // The file as written (no --speed-kn) names the edits; the ship is as always.
+    let file = super::load_ship_file_or_tanker(args.ship.ship.as_deref())?;
+    let ship = Ship::from_file(&file);
     if args.figure.uses_runs() && args.maneuver.is_empty() {
         return Err(format!(
             "figure {} draws runs: give at least one --maneuver, e.g. --maneuver turning:-35",
@@ -62,23 +169,31 @@ pub fn run(args: PlotArgs) -> Result<String, String> {
         ));
     }
     let condition = args.condition.unwrap_or(Condition::Csrs);
-    let mut runs = Vec::new();
-    for arg in &args.maneuver {
-        let mut setup = RunSetup::new(&ship, condition, arg.maneuver.clone());
-        setup.approach_speed_m_s = args.ship.approach_speed_m_s(&ship);
-        setup.duration_s = super::check_duration(args.duration)?;
-        let run = simulate(&ship, &setup).map_err(|e| format!("{}: {e}", arg.spec))?;
-        runs.push(run);
+    let runs = runs_of(&args, &ship, condition)?;
+    let mut figure = figure_of(&args, &ship, &runs);
+    if let Some(path) = &args.match_ship {
+        let other_file = load_ship_file(path).map_err(|e| format!("--match: {e}"))?;
+        let other_ship = Ship::from_file(&other_file);
+        let other_runs = runs_of(&args, &other_ship, condition)?;
+        let other = figure_of(&args, &other_ship, &other_runs);
+        share_ranges(&mut figure, &other, &args)?;
     }
-    let labelled: Vec<LabelledRun> = runs
-        .iter()
-        .zip(&args.maneuver)
-        .map(|(run, arg)| {
-            LabelledRun::new(run_label(&arg.spec, run), run).with_extent(extent(args.whole_run))
-        })
-        .collect();
-    let figure = build(args.figure, &ship, &labelled);
-    write_figures(&[figure], args.size, Some(&args.png), args.svg.as_deref())
-        .map_err(|e| e.to_string())?;
+    for panel in &mut figure.panels {
+        if let Some(xlim) = args.xlim {
+            panel.x.range = Some(xlim);
+        }
+        if let Some(ylim) = args.ylim {
+            panel.y.range = Some(ylim);
+        }
+    }
+    name_edits(&mut figure, &edits_against_bundled(&file));
+    write_figures_scaled(
+        &[figure],
+        args.size,
+        Some(&args.png),
+        args.svg.as_deref(),
+        args.font_scale,
+    )
+    .map_err(|e| e.to_string())?;
     Ok(String::new())
 }

@@ -11,7 +11,7 @@ use thiserror::Error;
 use super::figures::LabelledRun;
 use super::figures::playback::{PlaybackOptions, figures};
 use super::film_palette::{FilmPalette, delta_frame};
-use super::layout::layout_row;
+use super::layout::layout_export;
 use super::offscreen::{OffscreenRenderer, RenderError};
 use super::tessellate::tessellate;
 use crate::atomic_write::write_atomically;
@@ -32,6 +32,8 @@ pub struct AnimationSpec {
     pub from_s: f64,
     /// None: to the end of the run.
     pub to_s: Option<f64>,
+    /// The text's size, times what the frame's size gives (`--font-scale`).
+    pub font_scale: f64,
 }
 
 #[derive(Debug, Error)]
@@ -96,7 +98,7 @@ pub fn gif_bytes(
     let mut renderer = OffscreenRenderer::new()?;
     let mut render = |t: f64| -> Result<Vec<u8>, AnimationError> {
         let shown = figures(ship, run, ghost, &PlaybackOptions::at(t));
-        let placed = layout_row(&shown, width, height);
+        let placed = layout_export(&shown, width, height, spec.font_scale);
         Ok(renderer.render(&tessellate(&placed.scene))?.pixels)
     };
     // The first, middle and last frames show every colour the film will use.
@@ -166,6 +168,7 @@ mod tests {
             speedup,
             from_s,
             to_s,
+            font_scale: 1.0,
         }
     }
 

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 use super::figure::Figure;
-use super::layout::{Layout, layout, layout_row};
+use super::layout::{Layout, layout_export};
 use super::offscreen::{OffscreenRenderer, RenderError};
 use super::png_export::encode_png;
 use super::svg::to_svg;
@@ -27,6 +27,22 @@ pub enum ExportError {
         path: PathBuf,
         source: std::io::Error,
     },
+}
+
+/// Text sizes accepted for `--font-scale`: times the size the canvas gives.
+pub const FONT_SCALE_RANGE: std::ops::RangeInclusive<f64> = 0.5..=4.0;
+
+/// A `--font-scale` outside [`FONT_SCALE_RANGE`].
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("`{0}` is not a font scale from 0.5 to 4 (1 = the size the canvas gives), e.g. 1.5")]
+pub struct FontScaleError(String);
+
+/// Parses a font scale (e.g. `1.5`).
+pub fn parse_font_scale(text: &str) -> Result<f64, FontScaleError> {
+    match text.trim().parse::<f64>() {
+        Ok(scale) if FONT_SCALE_RANGE.contains(&scale) => Ok(scale),
+        _ => Err(FontScaleError(text.to_string())),
+    }
 }
 
 /// A canvas size that is not `WxH` within [`MIN_SIZE_PX`]..=[`MAX_SIZE_PX`].
@@ -63,10 +79,18 @@ pub fn write_figures(
     png: Option<&Path>,
     svg: Option<&Path>,
 ) -> Result<(), ExportError> {
-    let placed = match figures {
-        [one] => layout(one, size.0, size.1),
-        many => layout_row(many, size.0, size.1),
-    };
+    write_figures_scaled(figures, size, png, svg, 1.0)
+}
+
+/// [`write_figures`] with the text `font_scale` times the size the canvas gives.
+pub fn write_figures_scaled(
+    figures: &[Figure],
+    size: (u32, u32),
+    png: Option<&Path>,
+    svg: Option<&Path>,
+    font_scale: f64,
+) -> Result<(), ExportError> {
+    let placed = layout_export(figures, size.0, size.1, font_scale);
     let write = |path: &Path, bytes: &[u8]| {
         write_atomically(path, bytes).map_err(|source| ExportError::Write {
             path: path.to_path_buf(),
@@ -86,6 +110,22 @@ pub fn write_figures(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn font_scales() {
+        assert_eq!(parse_font_scale("1.5"), Ok(1.5));
+        assert_eq!(parse_font_scale(" 0.5"), Ok(0.5));
+        for bad in ["0", "-1", "5", "big", "NaN"] {
+            let message = parse_font_scale(bad)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default();
+            assert!(
+                message.contains(bad) && message.contains("0.5 to 4"),
+                "{bad}: {message}"
+            );
+        }
+    }
 
     #[test]
     fn sizes() {

@@ -10,7 +10,7 @@ use super::scene::{Anchor, Item, Scene};
 use super::ticks::fit_range;
 
 mod panel;
-use panel::{draw_legend, draw_panel, legend_size};
+use panel::{LEGEND_GAP_PT, LegendSpot, draw_legend, draw_panel, legend_size, legend_spot};
 
 /// The size at which text and line sizes are as specified.
 pub const REFERENCE_SIZE_PX: [f64; 2] = [1200.0, 800.0];
@@ -72,9 +72,70 @@ impl Layout {
 /// long names side by side do not overlap.
 const X_CATEGORY_SLANT_DEG: f64 = 35.0;
 
+/// The smallest text of an export, in pixels (the tick labels, legends and notes):
+/// however small the canvas, a slide at 800x450 or a GIF frame stays readable.
+pub const MIN_EXPORT_TEXT_PX: f64 = 11.0;
+/// The tick labels' size at the reference size; the other texts are larger.
+const TICK_TEXT_PX: f64 = 13.0;
+
+/// How a layout sizes its lines and text.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sizing {
+    /// On screen: lines and text at this many pixels per point (the display's), so
+    /// that text does not shrink with a panel.
+    Screen(f64),
+    /// An export on a canvas of `canvas_px` (all of it, where figures share it):
+    /// lines with the canvas against [`REFERENCE_SIZE_PX`], text too but never below
+    /// [`MIN_EXPORT_TEXT_PX`], then times `font_scale` (`--font-scale`).
+    Export {
+        canvas_px: [f64; 2],
+        font_scale: f64,
+    },
+}
+
+impl Sizing {
+    /// An export of a `width_px` x `height_px` canvas at the text's default size.
+    pub fn export(width_px: u32, height_px: u32, font_scale: f64) -> Self {
+        Self::Export {
+            canvas_px: [f64::from(width_px.max(1)), f64::from(height_px.max(1))],
+            font_scale,
+        }
+    }
+
+    /// `scale` on screen, else an export of the given canvas (the old `Option`).
+    fn from_scale(scale: Option<f64>, width_px: u32, height_px: u32) -> Self {
+        scale.map_or(Self::export(width_px, height_px, 1.0), Self::Screen)
+    }
+
+    /// (lines, text): pixels per reference pixel of each.
+    fn scales(self) -> (f64, f64) {
+        match self {
+            Self::Screen(scale) => (scale.max(0.05), scale.max(0.05)),
+            Self::Export {
+                canvas_px,
+                font_scale,
+            } => {
+                let fitted = (canvas_px[0] / REFERENCE_SIZE_PX[0])
+                    .min(canvas_px[1] / REFERENCE_SIZE_PX[1])
+                    .max(0.05);
+                let font_scale = if font_scale.is_finite() && font_scale > 0.0 {
+                    font_scale
+                } else {
+                    1.0
+                };
+                let text = fitted.max(MIN_EXPORT_TEXT_PX / TICK_TEXT_PX) * font_scale;
+                (fitted, text)
+            }
+        }
+    }
+}
+
 /// Sizes in pixels at the canvas's scale.
 struct Metrics {
+    /// Lines and gaps.
     scale: f64,
+    /// Text and the boxes around it (legends, notes).
+    text: f64,
     title_px: f64,
     panel_title_px: f64,
     label_px: f64,
@@ -82,17 +143,15 @@ struct Metrics {
 }
 
 impl Metrics {
-    /// Sizes for a canvas: `scale` if given (on screen: the display's pixels per point),
-    /// else the canvas's size against the reference size (exports).
-    fn new(width: f64, height: f64, scale: Option<f64>) -> Self {
-        let fitted = (width / REFERENCE_SIZE_PX[0]).min(height / REFERENCE_SIZE_PX[1]);
-        let scale = scale.unwrap_or(fitted).max(0.05);
+    fn new(sizing: Sizing) -> Self {
+        let (scale, text) = sizing.scales();
         Self {
             scale,
-            title_px: 20.0 * scale,
-            panel_title_px: 16.0 * scale,
-            label_px: 15.0 * scale,
-            tick_px: 13.0 * scale,
+            text,
+            title_px: 20.0 * text,
+            panel_title_px: 16.0 * text,
+            label_px: 15.0 * text,
+            tick_px: TICK_TEXT_PX * text,
         }
     }
 }
@@ -223,7 +282,6 @@ fn equalize(x: &mut [f64; 2], y: &mut [f64; 2], rect: &Rect) {
     widen(y, rect.height());
 }
 
-/// Lays out `figure` on a `width_px` x `height_px` canvas, text and lines scaled with it.
 /// The height under a panel's frame that its x tick labels and axis label take
 /// (slanted category names included), or a small gap where they are not shown.
 fn x_labels_height(m: &Metrics, shown: bool, slanted_px: f64) -> f64 {
@@ -234,16 +292,137 @@ fn x_labels_height(m: &Metrics, shown: bool, slanted_px: f64) -> f64 {
     }
 }
 
+/// Lays out `figure` on a `width_px` x `height_px` canvas, text and lines scaled with it.
 pub fn layout(figure: &Figure, width_px: u32, height_px: u32) -> Layout {
-    layout_scaled(figure, width_px, height_px, None)
+    layout_with(
+        figure,
+        width_px,
+        height_px,
+        Sizing::export(width_px, height_px, 1.0),
+    )
 }
 
 /// [`layout`] with a fixed size scale for text and lines (1 = the reference sizes), as
 /// a window needs: its text should not shrink with the panel.
 pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Option<f64>) -> Layout {
-    let (width, height) = (f64::from(width_px.max(1)), f64::from(height_px.max(1)));
-    let m = Metrics::new(width, height, scale);
+    layout_with(
+        figure,
+        width_px,
+        height_px,
+        Sizing::from_scale(scale, width_px, height_px),
+    )
+}
+
+/// Figures for an export: one alone, or several side by side, on a `width_px` x
+/// `height_px` canvas whose size sets the text's (times `font_scale`).
+pub fn layout_export(figures: &[Figure], width_px: u32, height_px: u32, font_scale: f64) -> Layout {
+    let sizing = Sizing::export(width_px, height_px, font_scale);
+    match figures {
+        [one] => layout_with(one, width_px, height_px, sizing),
+        many => layout_row_with(many, width_px, height_px, sizing),
+    }
+}
+
+/// The grid of a figure's panels on its canvas.
+struct Grid {
+    columns: usize,
+    rows: usize,
+    cell_width: f64,
+    cell_height: f64,
+    title_height: f64,
+    /// One x range for a single column of panels over the same x quantity (the
+    /// stacked time histories), with tick labels under the bottom panel only.
+    shared_range: Option<[f64; 2]>,
+}
+
+/// A panel placed in its cell, before it is drawn.
+struct Placed {
+    layout: PanelLayout,
+    show_x_labels: bool,
+    slanted_height: f64,
+    targets: (usize, usize),
+    legend: LegendSpot,
+}
+
+/// Places panel `index` in its cell, `reserve_right` pixels kept free at the cell's
+/// right (for legends outside the panels of its column); None if it has no room.
+fn place_panel(
+    figure: &Figure,
+    index: usize,
+    grid: &Grid,
+    m: &Metrics,
+    reserve_right: f64,
+) -> Option<Placed> {
     let s = m.scale;
+    let panel = &figure.panels[index];
+    let (row, column) = (index / grid.columns, index % grid.columns);
+    let shared_x = grid.shared_range.is_some();
+    let last_row = row + 1 == grid.rows || (shared_x && index + 1 == figure.panels.len());
+    let show_x_labels = !shared_x || last_row;
+    let top_margin = if panel.title.is_empty() {
+        10.0 * s
+    } else {
+        2.0 * m.panel_title_px
+    };
+    // Category names under the x axis are slanted: room for the widest.
+    let slanted_height = panel
+        .x
+        .categories
+        .iter()
+        .map(|(_, name)| text_width(name, m.tick_px) * X_CATEGORY_SLANT_DEG.to_radians().sin())
+        .fold(0.0, f64::max);
+    let legend_below = match legend_size(panel, m) {
+        Some((_, height)) if panel.legend == LegendPosition::Below => height + 6.0 * s,
+        _ => 0.0,
+    };
+    let bottom_margin = x_labels_height(m, show_x_labels, slanted_height) + legend_below;
+    let cell_left = column as f64 * grid.cell_width;
+    let cell_top = grid.title_height + row as f64 * grid.cell_height;
+    // Room for the y tick labels: numbers, or the widest category name.
+    let y_labels_width = panel
+        .y
+        .categories
+        .iter()
+        .map(|(_, name)| text_width(name, m.tick_px) + 1.0 * m.tick_px)
+        .fold(6.5 * m.tick_px, f64::max);
+    let rect = Rect {
+        left: cell_left + y_labels_width + 1.6 * m.label_px,
+        top: cell_top + top_margin,
+        right: cell_left + grid.cell_width - 18.0 * s - reserve_right,
+        bottom: cell_top + grid.cell_height - bottom_margin,
+    };
+    if rect.width() <= 1.0 || rect.height() <= 1.0 {
+        return None;
+    }
+    let (x_bounds, y_bounds) = data_bounds(panel);
+    let x_target = ((rect.width() / (110.0 * s)) as usize).clamp(2, 12);
+    let y_target = ((rect.height() / (55.0 * s)) as usize).clamp(2, 10);
+    let mut x_range = grid
+        .shared_range
+        .unwrap_or_else(|| range_or_fit(panel.x.range, x_bounds, x_target));
+    let mut y_range = range_or_fit(panel.y.range, y_bounds, y_target);
+    if panel.equal_scale {
+        equalize(&mut x_range, &mut y_range, &rect);
+    }
+    let layout = PanelLayout {
+        rect,
+        x_range,
+        y_range,
+    };
+    let legend = legend_spot(panel, &layout, m);
+    Some(Placed {
+        layout,
+        show_x_labels,
+        slanted_height,
+        targets: (x_target, y_target),
+        legend,
+    })
+}
+
+/// [`layout`] with the lines' and text's sizes of `sizing`.
+pub fn layout_with(figure: &Figure, width_px: u32, height_px: u32, sizing: Sizing) -> Layout {
+    let (width, height) = (f64::from(width_px.max(1)), f64::from(height_px.max(1)));
+    let m = Metrics::new(sizing);
     let mut items = Vec::new();
     let title_height = if figure.title.is_empty() {
         0.0
@@ -275,10 +454,6 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
 
     let columns = figure.columns.max(1);
     let rows = figure.rows().max(1);
-    let cell_width = width / columns as f64;
-    let cell_height = (height - title_height - caption_height) / rows as f64;
-    // A single column of panels over the same x quantity shares its x axis: one range,
-    // and tick labels only under the bottom panel (the stacked time histories).
     let shared_x = columns == 1
         && figure.panels.len() > 1
         && figure
@@ -295,72 +470,67 @@ pub fn layout_scaled(figure: &Figure, width_px: u32, height_px: u32, scale: Opti
             });
         range_or_fit(figure.panels[0].x.range, bounds, 10)
     });
+    let grid = Grid {
+        columns,
+        rows,
+        cell_width: width / columns as f64,
+        cell_height: (height - title_height - caption_height) / rows as f64,
+        title_height,
+        shared_range,
+    };
+
+    // A legend that covers data in every corner goes outside, to the right of its
+    // panel; the whole column of panels keeps that room, so that stacked panels stay
+    // aligned.
+    let place_all = |reserve: &[f64]| -> Vec<Option<Placed>> {
+        (0..figure.panels.len())
+            .map(|i| place_panel(figure, i, &grid, &m, reserve[i % columns]))
+            .collect()
+    };
+    let mut reserve = vec![0.0; columns];
+    let mut placed = place_all(&reserve);
+    for (i, p) in placed.iter().enumerate() {
+        if let (Some(p), Some((legend_width, _))) = (p, legend_size(&figure.panels[i], &m))
+            && p.legend == LegendSpot::Outside
+        {
+            let column = &mut reserve[i % columns];
+            *column = column.max(legend_width + LEGEND_GAP_PT * m.text);
+        }
+    }
+    if reserve.iter().any(|r| *r > 0.0) {
+        let before: Vec<bool> = placed
+            .iter()
+            .map(|p| p.as_ref().is_some_and(|p| p.legend == LegendSpot::Outside))
+            .collect();
+        placed = place_all(&reserve);
+        // Outside once, outside still (a narrower panel does not free a corner).
+        for (p, outside) in placed.iter_mut().zip(before) {
+            if let Some(p) = p
+                && outside
+            {
+                p.legend = LegendSpot::Outside;
+            }
+        }
+    }
 
     let mut panels = Vec::new();
-    for (index, panel) in figure.panels.iter().enumerate() {
-        let (row, column) = (index / columns, index % columns);
-        let last_row = row + 1 == rows || (shared_x && index + 1 == figure.panels.len());
-        let show_x_labels = !shared_x || last_row;
-        let top_margin = if panel.title.is_empty() {
-            10.0 * s
-        } else {
-            2.0 * m.panel_title_px
-        };
-        // Category names under the x axis are slanted: room for the widest.
-        let slanted_height = panel
-            .x
-            .categories
-            .iter()
-            .map(|(_, name)| text_width(name, m.tick_px) * X_CATEGORY_SLANT_DEG.to_radians().sin())
-            .fold(0.0, f64::max);
-        let legend_below = match legend_size(panel, &m) {
-            Some((_, height)) if panel.legend == LegendPosition::Below => height + 6.0 * s,
-            _ => 0.0,
-        };
-        let bottom_margin = x_labels_height(&m, show_x_labels, slanted_height) + legend_below;
-        let cell_left = column as f64 * cell_width;
-        let cell_top = title_height + row as f64 * cell_height;
-        // Room for the y tick labels: numbers, or the widest category name.
-        let y_labels_width = panel
-            .y
-            .categories
-            .iter()
-            .map(|(_, name)| text_width(name, m.tick_px) + 1.0 * m.tick_px)
-            .fold(6.5 * m.tick_px, f64::max);
-        let rect = Rect {
-            left: cell_left + y_labels_width + 1.6 * m.label_px,
-            top: cell_top + top_margin,
-            right: cell_left + cell_width - 18.0 * s,
-            bottom: cell_top + cell_height - bottom_margin,
-        };
-        if rect.width() <= 1.0 || rect.height() <= 1.0 {
+    for (panel, placed) in figure.panels.iter().zip(placed) {
+        let Some(placed) = placed else {
             continue;
-        }
-        let (x_bounds, y_bounds) = data_bounds(panel);
-        let x_target = ((rect.width() / (110.0 * s)) as usize).clamp(2, 12);
-        let y_target = ((rect.height() / (55.0 * s)) as usize).clamp(2, 10);
-        let mut x_range =
-            shared_range.unwrap_or_else(|| range_or_fit(panel.x.range, x_bounds, x_target));
-        let mut y_range = range_or_fit(panel.y.range, y_bounds, y_target);
-        if panel.equal_scale {
-            equalize(&mut x_range, &mut y_range, &rect);
-        }
-        let placed = PanelLayout {
-            rect,
-            x_range,
-            y_range,
         };
+        let rect = placed.layout.rect;
         draw_panel(
             &mut items,
             panel,
-            &placed,
+            &placed.layout,
             &m,
-            show_x_labels,
-            (x_target, y_target),
+            placed.show_x_labels,
+            placed.targets,
         );
-        let legend_top = rect.bottom + x_labels_height(&m, show_x_labels, slanted_height);
-        draw_legend(&mut items, panel, &rect, &m, legend_top);
-        panels.push(placed);
+        let legend_top =
+            rect.bottom + x_labels_height(&m, placed.show_x_labels, placed.slanted_height);
+        draw_legend(&mut items, panel, &rect, &m, legend_top, placed.legend);
+        panels.push(placed.layout);
     }
     Layout::on_white(width_px, height_px, items, panels)
 }
@@ -378,13 +548,29 @@ pub fn layout_row_scaled(
     height_px: u32,
     scale: Option<f64>,
 ) -> Layout {
+    layout_row_with(
+        figures,
+        width_px,
+        height_px,
+        Sizing::from_scale(scale, width_px, height_px),
+    )
+}
+
+/// [`layout_row`] with the sizes of `sizing` (for an export: of the whole canvas, so
+/// that text does not shrink with the share of each figure).
+pub fn layout_row_with(
+    figures: &[Figure],
+    width_px: u32,
+    height_px: u32,
+    sizing: Sizing,
+) -> Layout {
     let count = figures.len().max(1) as u32;
     let share = (width_px / count).max(1);
     let mut items = Vec::new();
     let mut panels = Vec::new();
     for (i, figure) in figures.iter().enumerate() {
         let offset = f64::from(share) * i as f64;
-        let part = layout_scaled(figure, share, height_px, scale);
+        let part = layout_with(figure, share, height_px, sizing);
         let shift = |p: &mut [f64; 2]| p[0] += offset;
         for mut item in part.scene.items {
             match &mut item {

@@ -81,7 +81,7 @@ fn labels_stay_inside_the_panel_and_do_not_cover_each_other() {
     let p = placed.panels[0];
     let first = text_position(&placed, "first label at the edge").unwrap();
     let second = text_position(&placed, "second label at the edge").unwrap();
-    let m = Metrics::new(1200.0, 800.0, None);
+    let m = Metrics::new(Sizing::export(1200, 800, 1.0));
     let width = text_width("second label at the edge", m.tick_px);
     // Moved left so as to end inside the frame, and the second a line lower.
     assert!(first[0] + text_width("first label at the edge", m.tick_px) <= p.rect.right);

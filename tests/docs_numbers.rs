@@ -1,0 +1,656 @@
+//! The numbers of docs/teaching.md and docs/live.md are the tool's own.
+//!
+//! Each number the text states is tied below to the command the text shows beside it
+//! and to what of that command's output it is (a JSON key, a CSV column at a time, a
+//! value derived from them), with the precision the text prints it to. The test runs
+//! every command as the docs write it, formats each value as printed, and checks that
+//! the doc holds the phrase with that value. When the physics changes, the failure
+//! lists every phrase whose number moved, with what the text says and what the tool
+//! gives now: update the text to the new number (and this table where a sentence
+//! changes).
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "test code: a panic is the test failing"
+)]
+
+mod common;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use quadrant::plot::animation::{AnimationSpec, frame_times};
+
+const TEACHING: &str = "docs/teaching.md";
+const LIVE: &str = "docs/live.md";
+
+/// What the commands print or write.
+struct Output {
+    json: Option<serde_json::Value>,
+    /// The CSV's header and rows, where the command wrote one.
+    csv: Option<(Vec<String>, Vec<Vec<f64>>)>,
+}
+
+impl Output {
+    fn json(&self, key: &str) -> f64 {
+        self.json
+            .as_ref()
+            .and_then(|j| j.get(key))
+            .and_then(serde_json::Value::as_f64)
+            .unwrap_or_else(|| panic!("no number {key} in the JSON"))
+    }
+
+    fn column(&self, name: &str) -> (usize, &[Vec<f64>]) {
+        let (header, rows) = self.csv.as_ref().expect("the command writes a CSV");
+        let i = header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("no CSV column {name}"));
+        (i, rows)
+    }
+
+    /// The column at the row of time `t_s` (the sampled CSV has a row there).
+    fn at(&self, name: &str, t_s: f64) -> f64 {
+        let (t, _) = self.column("t_s");
+        let (i, rows) = self.column(name);
+        rows.iter()
+            .find(|r| (r[t] - t_s).abs() < 1e-6)
+            .unwrap_or_else(|| panic!("no CSV row at t = {t_s} s"))[i]
+    }
+
+    fn last(&self, name: &str) -> f64 {
+        let (i, rows) = self.column(name);
+        rows.last().expect("rows")[i]
+    }
+
+    /// The largest |value| of the column.
+    fn max_abs(&self, name: &str) -> f64 {
+        let (i, rows) = self.column(name);
+        rows.iter().map(|r| r[i].abs()).fold(0.0, f64::max)
+    }
+}
+
+/// Which value of a command's output a number is.
+#[derive(Clone, Copy)]
+enum Pick {
+    /// A key of its JSON.
+    Json(&'static str),
+    /// A CSV column at a time (s).
+    At(&'static str, f64),
+    /// A CSV column in its last row.
+    Last(&'static str),
+    /// The largest |value| of a CSV column.
+    MaxAbs(&'static str),
+    /// Derived from the output as named.
+    Derived(&'static str, fn(&Output) -> f64),
+}
+
+impl Pick {
+    fn value(self, out: &Output) -> f64 {
+        match self {
+            Pick::Json(key) => out.json(key),
+            Pick::At(column, t_s) => out.at(column, t_s),
+            Pick::Last(column) => out.last(column),
+            Pick::MaxAbs(column) => out.max_abs(column),
+            Pick::Derived(_, f) => f(out),
+        }
+    }
+
+    fn describe(self) -> String {
+        match self {
+            Pick::Json(key) => format!("JSON key {key}"),
+            Pick::At(column, t_s) => format!("CSV column {column} at t = {t_s} s"),
+            Pick::Last(column) => format!("CSV column {column}, last row"),
+            Pick::MaxAbs(column) => format!("largest |{column}| of the CSV"),
+            Pick::Derived(what, _) => what.to_owned(),
+        }
+    }
+}
+
+/// One number of a phrase: what it is, times `scale` (unit changes), printed with
+/// `decimals` decimals.
+#[derive(Clone, Copy)]
+struct Number {
+    command: &'static str,
+    pick: Pick,
+    scale: f64,
+    decimals: usize,
+}
+
+fn n(command: &'static str, pick: Pick, decimals: usize) -> Number {
+    Number {
+        command,
+        pick,
+        scale: 1.0,
+        decimals,
+    }
+}
+
+/// `n` in other units: the value times `scale` (kN m to MN m: 1e-3).
+fn scaled(command: &'static str, pick: Pick, scale: f64, decimals: usize) -> Number {
+    Number {
+        command,
+        pick,
+        scale,
+        decimals,
+    }
+}
+
+/// A phrase of a doc, `{}` where each of its numbers stands.
+struct Quote {
+    doc: &'static str,
+    phrase: &'static str,
+    numbers: Vec<Number>,
+}
+
+fn q(doc: &'static str, phrase: &'static str, numbers: Vec<Number>) -> Quote {
+    Quote {
+        doc,
+        phrase,
+        numbers,
+    }
+}
+
+// The commands, as the docs show them.
+const CRASHBACK_0: &str = "quadrant run --condition csrs --maneuver crashback:0 --json";
+const CRASHBACK_PORT: &str = "quadrant run --condition csrs --maneuver crashback:35 --json";
+const CRASHBACK_STBD: &str = "quadrant run --condition csrs --maneuver crashback:-35 --json";
+const CRASHBACK_CSV: &str =
+    "quadrant run --condition csrs --maneuver crashback:0 --csv c.csv --sample-s 60";
+const TURN_KLR: &str =
+    "quadrant run --condition csrs --maneuver turning:-35 --duration 600 --csv k.csv --sample-s 60";
+const TURN_KLR0: &str = "quadrant run --ship tanker_klr0.toml --condition csrs --maneuver turning:-35 --duration 600 --csv k0.csv --sample-s 60";
+const TURN_JSON: &str = "quadrant run --condition csrs --maneuver turning:-35 --json";
+const TURN_CSV: &str =
+    "quadrant run --condition csrs --maneuver turning:-35 --csv t.csv --sample-s 15";
+const ZIGZAG_CSV: &str = "quadrant run --condition csrs --maneuver zigzag:20/20 --csv z.csv";
+const CON: &str = "quadrant run --condition csrs --maneuver orders:assets/orders/con_the_tanker.toml --csv s.csv --sample-s 60";
+const SPP: &str = "quadrant spp --condition csrs --json";
+
+/// The tanker's m and x_G, for the surge balance of Eq. (4).
+fn mass_and_x_g() -> (f64, f64) {
+    let ship = common::tanker();
+    (ship.mass_kg, ship.x_g_m)
+}
+
+/// m x_G r^2 in kN at the CSV's last row (the steady turn).
+fn centripetal_x_g_kn(out: &Output) -> f64 {
+    let (m, x_g) = mass_and_x_g();
+    let r = out.last("r_deg_s").to_radians();
+    m * x_g * r * r * 1e-3
+}
+
+/// -m v r in kN at the CSV's last row.
+fn minus_m_v_r_kn(out: &Output) -> f64 {
+    let (m, _) = mass_and_x_g();
+    let r = out.last("r_deg_s").to_radians();
+    -m * out.last("v_m_s") * r * 1e-3
+}
+
+/// The frames of `quadrant animate --fps 5` at its default speedup over the run.
+fn zigzag_frames(out: &Output) -> f64 {
+    let spec = AnimationSpec {
+        size: (800, 450),
+        fps: 5.0,
+        speedup: 30.0,
+        from_s: 0.0,
+        to_s: None,
+        font_scale: 1.0,
+    };
+    frame_times(&spec, out.last("t_s")).unwrap().len() as f64
+}
+
+/// The rudder's rate from the turn's first 15 s: |delta| at 15 s over 15 s.
+fn gear_rate_deg_s(out: &Output) -> f64 {
+    -out.at("delta_deg", 15.0) / 15.0
+}
+
+/// The time the rudder takes to hard over (35 deg) at that rate.
+fn hard_over_s(out: &Output) -> f64 {
+    35.0 / gear_rate_deg_s(out)
+}
+
+/// The last time the crashback's total yaw moment was positive (on the 60 s rows).
+fn last_positive_n_s(out: &Output) -> f64 {
+    let (t, _) = out.column("t_s");
+    let (i, rows) = out.column("N_kNm");
+    rows.iter()
+        .take_while(|r| r[i] > 0.0)
+        .last()
+        .map_or(0.0, |r| r[t])
+}
+
+#[allow(clippy::too_many_lines, reason = "one table of every quoted number")]
+fn quotes() -> Vec<Quote> {
+    use Pick::{At, Derived, Json, Last, MaxAbs};
+    let t = TEACHING;
+    vec![
+        // The film.
+        q(
+            t,
+            ", {} frames of its {} s at x30)",
+            vec![
+                n(
+                    ZIGZAG_CSV,
+                    Derived("frames of `animate --fps 5` at x30", zigzag_frames),
+                    0,
+                ),
+                n(ZIGZAG_CSV, Last("t_s"), 0),
+            ],
+        ),
+        // 1. Crashback.
+        q(
+            t,
+            "it ends {} m to starboard of its track, heading {} deg to starboard, after {} s and a head reach of {} m",
+            vec![
+                n(CRASHBACK_0, Json("lateral_deviation_m"), 0),
+                n(CRASHBACK_0, Json("heading_change_deg"), 0),
+                n(CRASHBACK_0, Json("stop_time_s"), 0),
+                n(CRASHBACK_0, Json("head_reach_m"), 0),
+            ],
+        ),
+        q(
+            t,
+            "Y_P is {} kN at 60 s and still {} kN at 600 s",
+            vec![
+                n(CRASHBACK_CSV, At("Y_P_kN", 60.0), 0),
+                n(CRASHBACK_CSV, At("Y_P_kN", 600.0), 0),
+            ],
+        ),
+        q(
+            t,
+            "(at 60 s N_P / Y_P = {} / {} kN m / kN, x = {} m)",
+            vec![
+                n(CRASHBACK_CSV, At("N_P_kNm", 60.0), 0),
+                n(CRASHBACK_CSV, At("Y_P_kN", 60.0), 0),
+                n(
+                    CRASHBACK_CSV,
+                    Derived("N_P / Y_P at 60 s", |o| {
+                        o.at("N_P_kNm", 60.0) / o.at("Y_P_kN", 60.0)
+                    }),
+                    0,
+                ),
+            ],
+        ),
+        q(
+            t,
+            "N_P is +{} MN m",
+            vec![scaled(CRASHBACK_CSV, At("N_P_kNm", 60.0), 1e-3, 0)],
+        ),
+        q(
+            t,
+            "the total N stays positive for eleven minutes (+{} kN m at {} s, {} kN m at 720 s)",
+            vec![
+                n(CRASHBACK_CSV, At("N_kNm", 660.0), 0),
+                n(
+                    CRASHBACK_CSV,
+                    Derived("the last 60 s row with N_kNm > 0", last_positive_n_s),
+                    0,
+                ),
+                n(CRASHBACK_CSV, At("N_kNm", 720.0), 0),
+            ],
+        ),
+        q(
+            t,
+            "(N_R {} MN m at 240 s)",
+            vec![scaled(CRASHBACK_CSV, At("N_R_kNm", 240.0), 1e-3, 0)],
+        ),
+        q(
+            t,
+            "the ship ends {} m to starboard",
+            vec![n(CRASHBACK_STBD, Json("lateral_deviation_m"), 0)],
+        ),
+        q(
+            t,
+            "ends {} m to port, lateral deviation {} m, after a heading change of only {} deg",
+            vec![
+                n(
+                    CRASHBACK_PORT,
+                    Derived("-lateral_deviation_m", |o| -o.json("lateral_deviation_m")),
+                    0,
+                ),
+                n(CRASHBACK_PORT, Json("lateral_deviation_m"), 0),
+                n(CRASHBACK_PORT, Json("heading_change_deg"), 0),
+            ],
+        ),
+        q(
+            t,
+            "Compare with exercise 1, the straight crashback that ends {} m to starboard",
+            vec![n(CRASHBACK_0, Json("lateral_deviation_m"), 0)],
+        ),
+        // 2. k_LR.
+        q(
+            t,
+            "the rudder's side force is {} kN with k_LR = 5.3 and {} kN without",
+            vec![
+                n(TURN_KLR, At("Y_R_kN", 300.0), 0),
+                n(TURN_KLR0, At("Y_R_kN", 300.0), 0),
+            ],
+        ),
+        q(
+            t,
+            "its moment {} MN m against {} MN m",
+            vec![
+                scaled(TURN_KLR, At("N_R_kNm", 300.0), 1e-3, 0),
+                scaled(TURN_KLR0, At("N_R_kNm", 300.0), 1e-3, 0),
+            ],
+        ),
+        q(
+            t,
+            "yaw rate at 600 s is {} deg/s against {} deg/s",
+            vec![
+                n(TURN_KLR, At("r_deg_s", 600.0), 3),
+                n(TURN_KLR0, At("r_deg_s", 600.0), 3),
+            ],
+        ),
+        // 3. The pivot point.
+        q(
+            t,
+            "it lies {} m forward of midship, {} L",
+            vec![
+                n(TURN_CSV, Last("pivot_x_m"), 0),
+                n(
+                    TURN_CSV,
+                    Derived("pivot_x_m / Lpp", |o| {
+                        o.last("pivot_x_m") / common::tanker().hull.length_m
+                    }),
+                    2,
+                ),
+            ],
+        ),
+        q(
+            t,
+            "(v = {} m/s, r = {} deg/s, drift angle {} deg",
+            vec![
+                n(TURN_CSV, Last("v_m_s"), 2),
+                n(TURN_JSON, Json("r_steady_deg_s"), 3),
+                n(TURN_JSON, Json("beta_steady_deg"), 1),
+            ],
+        ),
+        // 4. The Munk moment.
+        q(
+            t,
+            "swings to {} MN m, more than the rudder's own moment (at most {} MN m)",
+            vec![
+                scaled(ZIGZAG_CSV, MaxAbs("N_I_kNm"), 1e-3, 0),
+                scaled(ZIGZAG_CSV, MaxAbs("N_R_kNm"), 1e-3, 0),
+            ],
+        ),
+        // 5. Speed loss in the turn.
+        q(
+            t,
+            "the speed falls from 15 kn to {} kn, {} of the approach speed",
+            vec![
+                n(TURN_JSON, Json("U_steady_kn"), 2),
+                n(TURN_JSON, Json("U_over_U0"), 3),
+            ],
+        ),
+        q(
+            t,
+            "sliding sideways at {} deg of drift",
+            vec![n(TURN_JSON, Json("beta_steady_deg"), 1)],
+        ),
+        q(
+            t,
+            "-m v r is {} kN and m x_G r^2 is {} kN",
+            vec![
+                n(
+                    TURN_CSV,
+                    Derived("-m v r of the last row", minus_m_v_r_kn),
+                    0,
+                ),
+                n(
+                    TURN_CSV,
+                    Derived("m x_G r^2 of the last row", centripetal_x_g_kn),
+                    0,
+                ),
+            ],
+        ),
+        q(t, "so X = {} kN", vec![n(TURN_CSV, Last("X_kN"), 0)]),
+        q(
+            t,
+            "The propeller pushes with {} kN, but the rudder hard over brakes with {} kN",
+            vec![
+                n(TURN_CSV, Last("X_P_kN"), 0),
+                scaled(TURN_CSV, Last("X_R_kN"), -1.0, 0),
+            ],
+        ),
+        q(
+            t,
+            "Eq. (18)) with {} kN; hull lifting gives +{} kN and the resistance {} kN",
+            vec![
+                scaled(TURN_CSV, Last("X_I_kN"), -1.0, 0),
+                n(TURN_CSV, Last("X_HL_kN"), 0),
+                n(TURN_CSV, Last("X_RT_kN"), 0),
+            ],
+        ),
+        q(t, "(n from {} rpm", vec![n(SPP, Json("n_rpm"), 0)]),
+        q(t, "to {} rpm)", vec![n(TURN_CSV, Last("n_rpm"), 0)]),
+        // 6. Con the tanker.
+        q(
+            t,
+            "The rudder needs {} s to reach 35 deg at the gear's {} deg/s (it stands at {} deg at 15 s)",
+            vec![
+                n(
+                    TURN_CSV,
+                    Derived("35 deg at the rate of the first 15 s", hard_over_s),
+                    0,
+                ),
+                n(
+                    TURN_CSV,
+                    Derived("|delta| at 15 s / 15 s", gear_rate_deg_s),
+                    2,
+                ),
+                n(TURN_CSV, At("delta_deg", 15.0), 1),
+            ],
+        ),
+        q(
+            t,
+            "to {} deg/min at 60 s and {} deg/min at 75 s",
+            vec![
+                scaled(TURN_CSV, At("r_deg_s", 60.0), 60.0, 0),
+                scaled(TURN_CSV, At("r_deg_s", 75.0), 60.0, 0),
+            ],
+        ),
+        q(
+            t,
+            "({} deg at 60 s, {} deg at 180 s)",
+            vec![
+                n(TURN_CSV, At("beta_deg", 60.0), 0),
+                n(TURN_CSV, At("beta_deg", 180.0), 0),
+            ],
+        ),
+        q(
+            t,
+            "from {} m ahead of midship at 15 s to {} m, near the bow, at 150 s",
+            vec![
+                n(TURN_CSV, At("pivot_x_m", 15.0), 0),
+                n(TURN_CSV, At("pivot_x_m", 150.0), 0),
+            ],
+        ),
+        q(
+            t,
+            "with the ship at {} kn, turning {} deg/min to starboard at a drift angle of {} deg",
+            vec![
+                n(CON, At("U_kn", 240.0), 1),
+                scaled(CON, At("r_deg_s", 240.0), 60.0, 0),
+                n(CON, At("beta_deg", 240.0), 0),
+            ],
+        ),
+        // docs/live.md.
+        q(
+            LIVE,
+            "the gear's rate ({} deg/s for the tanker), so hard over from midships takes {} s (the rudder stands at {} deg at 15 s",
+            vec![
+                n(
+                    TURN_CSV,
+                    Derived("|delta| at 15 s / 15 s", gear_rate_deg_s),
+                    2,
+                ),
+                n(
+                    TURN_CSV,
+                    Derived("35 deg at the rate of the first 15 s", hard_over_s),
+                    0,
+                ),
+                n(TURN_CSV, At("delta_deg", 15.0), 1),
+            ],
+        ),
+        q(
+            LIVE,
+            "self-propulsion point under CSRS is q* = {} at {} RPM",
+            vec![n(SPP, Json("steam_fraction"), 2), n(SPP, Json("n_rpm"), 0)],
+        ),
+    ]
+}
+
+/// The doc's text with every run of whitespace as one space (phrases and commands
+/// wrap across lines).
+fn normalized(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Runs `command` (its first word is `quadrant`) in `dir`, and reads its JSON and CSV.
+fn run(command: &str, dir: &Path) -> Output {
+    let words: Vec<&str> = command.split_whitespace().collect();
+    assert_eq!(words[0], "quadrant");
+    let out = std::process::Command::new(assert_cmd::cargo::cargo_bin("quadrant"))
+        .args(&words[1..])
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{command}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json = words
+        .contains(&"--json")
+        .then(|| serde_json::from_slice(&out.stdout).unwrap());
+    let csv = words.iter().position(|w| *w == "--csv").map(|i| {
+        let text = std::fs::read_to_string(dir.join(words[i + 1])).unwrap();
+        let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+        let header = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .map(str::to_owned)
+            .collect();
+        let rows = lines
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.parse().unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect();
+        (header, rows)
+    });
+    Output { json, csv }
+}
+
+/// The folder the commands run in: the orders file of exercise 6, and the tanker
+/// with k_LR = 0 of exercise 2 (as a reader makes it: a copy with that one line
+/// changed).
+fn workspace() -> tempfile::TempDir {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("assets/orders")).unwrap();
+    std::fs::copy(
+        root.join("assets/orders/con_the_tanker.toml"),
+        dir.path().join("assets/orders/con_the_tanker.toml"),
+    )
+    .unwrap();
+    let tanker = std::fs::read_to_string(root.join("ships/tanker.toml")).unwrap();
+    let line = tanker
+        .lines()
+        .find(|l| l.trim_start().starts_with("k_LR"))
+        .expect("the tanker's k_LR line");
+    let klr0 = tanker.replacen(line, "k_LR = 0.0", 1);
+    std::fs::write(dir.path().join("tanker_klr0.toml"), klr0).unwrap();
+    dir
+}
+
+/// Where the text has the phrase's words, what it says there (for the message).
+fn what_the_text_says(doc: &str, phrase: &str) -> String {
+    let longest = phrase
+        .split("{}")
+        .map(str::trim)
+        .max_by_key(|part| part.len())
+        .unwrap_or("");
+    match doc.find(longest) {
+        Some(at) => {
+            let from = doc[..at].char_indices().rev().nth(60).map_or(0, |(i, _)| i);
+            let to = doc[at..]
+                .char_indices()
+                .nth(longest.len() + 60)
+                .map_or(doc.len(), |(i, _)| at + i);
+            format!("the text has \"...{}...\"", &doc[from..to])
+        }
+        None => format!("the text has no \"{longest}\""),
+    }
+}
+
+#[test]
+fn every_number_of_the_teaching_text_and_the_live_page_is_the_tools() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let docs: HashMap<&str, String> = [TEACHING, LIVE]
+        .into_iter()
+        .map(|d| {
+            (
+                d,
+                normalized(&std::fs::read_to_string(root.join(d)).unwrap()),
+            )
+        })
+        .collect();
+    let dir = workspace();
+    let mut outputs: HashMap<&str, Output> = HashMap::new();
+    let mut failures = Vec::new();
+    let quotes = quotes();
+    for quote in &quotes {
+        let doc = &docs[quote.doc];
+        let mut expected = quote.phrase.to_owned();
+        let mut sources = Vec::new();
+        for number in &quote.numbers {
+            if !doc.contains(number.command) {
+                failures.push(format!(
+                    "{}: the command `{}` is not shown in the text",
+                    quote.doc, number.command
+                ));
+            }
+            let out = outputs
+                .entry(number.command)
+                .or_insert_with(|| run(number.command, dir.path()));
+            let value = number.pick.value(out) * number.scale;
+            assert!(
+                value.is_finite(),
+                "{}: {}",
+                number.command,
+                number.pick.describe()
+            );
+            let shown = format!("{value:.*}", number.decimals);
+            expected = expected.replacen("{}", &shown, 1);
+            sources.push(format!(
+                "{shown} = {} of `{}`",
+                number.pick.describe(),
+                number.command
+            ));
+        }
+        if !doc.contains(&expected) {
+            failures.push(format!(
+                "{}: should read \"{expected}\" ({}); {}",
+                quote.doc,
+                sources.join("; "),
+                what_the_text_says(doc, quote.phrase)
+            ));
+        }
+    }
+    let count: usize = quotes.iter().map(|q| q.numbers.len()).sum();
+    assert!(count >= 60, "{count} numbers");
+    assert!(
+        failures.is_empty(),
+        "{} of {} phrases ({count} numbers) in the docs are not the tool's:\n\n{}",
+        failures.len(),
+        quotes.len(),
+        failures.join("\n\n")
+    );
+}
