@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver};
-use quadrant::coefficients::edits::{Edit, caption, edits, legend_note};
+use quadrant::coefficients::edits::{Edit, MAX_IN_LEGEND, caption, edits, legend_note};
 use quadrant::condition::Condition;
 use quadrant::maneuver::{ManeuverRun, RunSetup, simulate};
 use quadrant::model::ship::Ship;
@@ -83,13 +83,14 @@ pub(super) fn edits_against_bundled(file: &ShipFile) -> Vec<Edit> {
         .unwrap_or_default()
 }
 
-/// Names the edits in the figure's title (as a legend would) and lists them all in
-/// its caption.
+/// Names the edits in the figure's title (as a legend would); where there are more
+/// than the title names, its caption lists them all.
 pub(super) fn name_edits(figure: &mut Figure, edits: &[Edit]) {
     if let Some(note) = legend_note(edits) {
         figure.title = format!("{}; {note}", figure.title);
     }
     if let Some(caption) = caption(edits)
+        && edits.len() > MAX_IN_LEGEND
         && figure.caption.is_empty()
     {
         figure.caption = caption;
