@@ -654,3 +654,33 @@ fn every_number_of_the_teaching_text_and_the_live_page_is_the_tools() {
         failures.join("\n\n")
     );
 }
+
+/// The live page's defaults are the program's constants: the telegraph's table and
+/// ramp, the warps, the prediction's horizon and the longest session.
+#[test]
+fn the_live_pages_defaults_are_the_programs() {
+    use quadrant::live::{DEFAULT_HORIZON_S, WARPS};
+    use quadrant::machinery::telegraph::{
+        DEFAULT_RAMP_S, DEFAULT_RATE_FRACTIONS, DEFAULT_STEAM_FRACTIONS,
+    };
+    use quadrant::maneuver::MAX_RUN_DURATION_S;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let doc = normalized(&std::fs::read_to_string(root.join(LIVE)).unwrap());
+    let mut expected: Vec<String> = ["full ahead", "half ahead", "slow ahead", "dead slow ahead"]
+        .iter()
+        .zip(DEFAULT_STEAM_FRACTIONS.iter().zip(DEFAULT_RATE_FRACTIONS))
+        .map(|(notch, (steam, rate))| format!("| {notch} | {steam:?} | {rate:?} n_rated |"))
+        .collect();
+    expected.push(format!("`ramp_s` defaults to {DEFAULT_RAMP_S} s"));
+    let warps: Vec<String> = WARPS.iter().map(|w| format!("x{w}")).collect();
+    expected.push(format!("a warp factor ({})", warps.join(", ")));
+    expected.push(format!("{DEFAULT_HORIZON_S} s by default"));
+    let longest = format!("{MAX_RUN_DURATION_S}");
+    let (thousands, units) = longest.split_at(longest.len() - 3);
+    expected.push(format!("A session is limited to {thousands} {units} s"));
+    let missing: Vec<&String> = expected
+        .iter()
+        .filter(|e| !doc.contains(e.as_str()))
+        .collect();
+    assert!(missing.is_empty(), "{LIVE} should read: {missing:?}");
+}
