@@ -280,8 +280,15 @@ fn quotes() -> Vec<Quote> {
         ),
         q(
             t,
-            "the total N stays positive for eleven minutes (+{} kN m at {} s, {} kN m at 720 s)",
+            "the total N stays positive for {} minutes (+{} kN m at {} s, {} kN m at 720 s)",
             vec![
+                n(
+                    CRASHBACK_CSV,
+                    Derived("the last 60 s row with N_kNm > 0, in minutes", |o| {
+                        last_positive_n_s(o) / 60.0
+                    }),
+                    0,
+                ),
                 n(CRASHBACK_CSV, At("N_kNm", 660.0), 0),
                 n(
                     CRASHBACK_CSV,
