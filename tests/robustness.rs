@@ -414,7 +414,7 @@ proptest! {
         end_s in 0.0f64..100_000.0,
     ) {
         use quadrant::plot::animation::{AnimationSpec, MAX_FRAMES, MAX_FRAME_PIXELS, frame_times};
-        let spec = AnimationSpec { size: (width, height), fps, speedup, from_s, to_s };
+        let spec = AnimationSpec { size: (width, height), fps, speedup, from_s, to_s, font_scale: 1.0 };
         match frame_times(&spec, end_s) {
             Ok(times) => {
                 prop_assert!(!times.is_empty() && times.len() <= MAX_FRAMES);

@@ -221,17 +221,25 @@ fn progress_bar(command: &str) -> indicatif::ProgressBar {
     bar
 }
 
-/// Figures drawn side by side as the planned PNG and SVG outputs' bytes.
+/// Figures drawn side by side as the planned PNG and SVG outputs' bytes, the text
+/// `font_scale` times the size the canvas gives.
 #[cfg(feature = "plot")]
 fn figure_outputs(
     outputs: &mut outputs::Outputs,
     figures: &[quadrant::plot::figure::Figure],
     size: (u32, u32),
+    font_scale: f64,
     png: Option<outputs::Output>,
     svg: Option<outputs::Output>,
 ) -> Result<(), String> {
-    let bytes = quadrant::plot::export::figure_bytes(figures, size, png.is_some(), svg.is_some())
-        .map_err(|e| e.to_string())?;
+    let bytes = quadrant::plot::export::figure_bytes(
+        figures,
+        size,
+        png.is_some(),
+        svg.is_some(),
+        font_scale,
+    )
+    .map_err(|e| e.to_string())?;
     for (output, bytes) in [(png, bytes.png), (svg, bytes.svg)] {
         if let (Some(output), Some(bytes)) = (output, bytes) {
             outputs.set(output, bytes);

@@ -177,7 +177,14 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     #[cfg(feature = "plot")]
     if png_output.is_some() || svg_output.is_some() {
         let figure = quadrant::plot::figures::monte_carlo::figure(&study, &histograms, &context);
-        super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
+        super::figure_outputs(
+            &mut outputs,
+            &[figure],
+            args.size,
+            1.0,
+            png_output,
+            svg_output,
+        )?;
     }
     #[cfg(not(feature = "plot"))]
     let _unused = (&histograms, png_output, svg_output);

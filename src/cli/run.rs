@@ -104,7 +104,14 @@ pub fn run(args: RunArgs) -> Result<String, String> {
             build(FigureName::Trajectory, &ship, &labelled),
             build(FigureName::Timeseries, &ship, &labelled),
         ];
-        super::figure_outputs(&mut outputs, &figures, args.size, png_output, svg_output)?;
+        super::figure_outputs(
+            &mut outputs,
+            &figures,
+            args.size,
+            1.0,
+            png_output,
+            svg_output,
+        )?;
     }
     let mut columns: Vec<(&str, Option<f64>)> = Characteristics::of(&run)
         .values()

@@ -135,7 +135,14 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
                     &context,
                     usize::from(args.bars),
                 );
-                super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
+                super::figure_outputs(
+                    &mut outputs,
+                    &[figure],
+                    args.size,
+                    1.0,
+                    png_output,
+                    svg_output,
+                )?;
             }
             outputs.commit(sweep_table(&result, &context))
         }
@@ -153,7 +160,14 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
                     &context,
                     usize::from(args.bars),
                 );
-                super::figure_outputs(&mut outputs, &[figure], args.size, png_output, svg_output)?;
+                super::figure_outputs(
+                    &mut outputs,
+                    &[figure],
+                    args.size,
+                    1.0,
+                    png_output,
+                    svg_output,
+                )?;
             }
             let text = if args.json {
                 super::to_json(&matrix_json(&matrix))?

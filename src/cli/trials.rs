@@ -87,7 +87,7 @@ pub fn run(args: TrialsArgs) -> Result<String, String> {
         } else {
             (None, Some(output))
         };
-        super::figure_outputs(&mut outputs, &[figure], args.size, png, svg)?;
+        super::figure_outputs(&mut outputs, &[figure], args.size, 1.0, png, svg)?;
     }
     if args.json {
         return outputs.commit(to_json(&report_json(&report, speed_source))?);
