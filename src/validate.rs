@@ -1,6 +1,8 @@
 //! Reproduction of the paper's Table 4 (zigzags) and Table 5 (turning circles): every
 //! row is simulated and compared with the printed values, cell by cell.
 
+pub mod readings;
+
 use std::sync::OnceLock;
 
 use rayon::prelude::*;

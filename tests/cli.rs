@@ -678,7 +678,7 @@ fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
     assert_eq!(lines[0], "name,value,limit,margin,unit,pass,side");
     assert_eq!(lines.len(), 8);
     assert!(
-        lines[7].starts_with("stopping_track_reach_over_L,10.05"),
+        lines[7].starts_with("stopping_track_reach_over_L,9.968"),
         "{}",
         lines[7]
     );

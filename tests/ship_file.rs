@@ -425,3 +425,35 @@ proptest! {
         prop_assert_eq!(float_bits(&back), float_bits(&ship));
     }
 }
+
+#[test]
+fn rejects_an_unknown_table_reading_and_names_the_valid_ones() {
+    let text = mutated("interpolation = \"pchip\"", "interpolation = \"spline\"");
+    // The message names the table and the field, as serde's other errors do.
+    let m = rejection(&text, line_of(&text, "interpolation ="), "interpolation");
+    assert!(
+        m.contains("[rudder.table]") && m.contains("`spline`"),
+        "{m}"
+    );
+    assert!(m.contains("`linear` or `pchip`"), "{m}");
+}
+
+#[test]
+fn a_table_without_a_reading_is_read_with_straight_lines() {
+    let text = tanker_text();
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("interpolation ="))
+        .expect("the tanker names its reading");
+    let without = text.replacen(&format!("{line}\n"), "", 1);
+    let file = parse_ship_file(&without, ORIGIN).expect("loads without the key");
+    assert_eq!(file.rudder.table.interpolation, None);
+    let ship = quadrant::model::ship::Ship::from_file(&file);
+    assert_eq!(
+        ship.rudder.table.reading(),
+        quadrant::model::rudder::TableReading::Linear
+    );
+    // Saved, the absent key stays absent.
+    assert!(!ship_file_to_toml(&file).contains("interpolation"));
+    assert!(ship_file_to_toml(&tanker()).contains("interpolation = \"pchip\""));
+}

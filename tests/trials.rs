@@ -89,13 +89,13 @@ fn the_tanker_passes_every_criterion_with_these_margins() {
     let report = trials(&tanker());
     assert_close(report.l_over_v_s, 290.0 / knots_to_m_s(15.0), 1e-9, "L/V");
     let expected = [
-        (Criterion::Advance, 3.3512, Side::Port),
-        (Criterion::TacticalDiameter, 4.1112, Side::Port),
-        (Criterion::InitialTurningReach, 1.7144, Side::Port),
-        (Criterion::Zigzag10FirstOvershoot, 4.0926, Side::Starboard),
-        (Criterion::Zigzag10SecondOvershoot, 5.2972, Side::Port),
-        (Criterion::Zigzag20FirstOvershoot, 7.6450, Side::Starboard),
-        (Criterion::StoppingTrackReach, 10.0538, Side::Ahead),
+        (Criterion::Advance, 3.3395, Side::Port),
+        (Criterion::TacticalDiameter, 4.1059, Side::Port),
+        (Criterion::InitialTurningReach, 1.7053, Side::Port),
+        (Criterion::Zigzag10FirstOvershoot, 4.0937, Side::Starboard),
+        (Criterion::Zigzag10SecondOvershoot, 5.2798, Side::Port),
+        (Criterion::Zigzag20FirstOvershoot, 7.6198, Side::Starboard),
+        (Criterion::StoppingTrackReach, 9.9684, Side::Ahead),
     ];
     for (criterion, number, side) in expected {
         let verdict = report.verdict(criterion).unwrap();
@@ -136,7 +136,7 @@ fn the_tanker_is_course_stable_with_a_single_screw_bias() {
     assert_eq!(spiral.unsteady_steps(), 0);
     assert_close(
         spiral.neutral_rudder_angle_rad.unwrap().to_degrees(),
-        0.4015,
+        0.3974,
         2e-3,
         "neutral rudder angle",
     );
@@ -158,7 +158,7 @@ fn the_tanker_is_course_stable_with_a_single_screw_bias() {
     let at_25_port = spiral.first_pass.last().unwrap();
     assert_close(
         at_25_port.yaw_rate_rad_s.to_degrees(),
-        -0.3232,
+        -0.3249,
         1e-3,
         "r at 25 deg port",
     );
@@ -168,20 +168,20 @@ fn the_tanker_is_course_stable_with_a_single_screw_bias() {
     let port = report.pullout.port.unwrap();
     assert_close(
         starboard.steady_yaw_rate_rad_s.to_degrees(),
-        0.3169,
+        0.3196,
         1e-3,
         "steady r",
     );
     assert_close(
         port.steady_yaw_rate_rad_s.to_degrees(),
-        -0.3081,
+        -0.3110,
         1e-3,
         "steady r",
     );
     for side in [starboard, port] {
         assert_close(
             side.residual_yaw_rate_rad_s.to_degrees(),
-            0.0462,
+            0.0458,
             1e-3,
             "residual",
         );
@@ -202,21 +202,21 @@ fn an_unstable_tanker_shows_a_loop_and_the_pull_out_its_height() {
     let spiral = &report.spiral;
     let width_deg = spiral.loop_width_rad.to_degrees();
     let height_deg_s = spiral.loop_height_rad_s.to_degrees();
-    assert_close(width_deg, 1.800, 0.02, "loop width");
-    assert_close(height_deg_s, 0.3825, 2e-3, "loop height");
-    assert_close(spiral.loop_height_nondim, 0.2837, 2e-3, "loop height r'");
+    assert_close(width_deg, 1.795, 0.02, "loop width");
+    assert_close(height_deg_s, 0.3848, 2e-3, "loop height");
+    assert_close(spiral.loop_height_nondim, 0.2807, 2e-3, "loop height r'");
     let starboard = report.pullout.starboard.unwrap();
     let port = report.pullout.port.unwrap();
     // Residual rates of opposite sign, their span the loop's height.
     assert_close(
         starboard.residual_yaw_rate_rad_s.to_degrees(),
-        0.2100,
+        0.2109,
         2e-3,
         "residual",
     );
     assert_close(
         port.residual_yaw_rate_rad_s.to_degrees(),
-        -0.1726,
+        -0.1741,
         2e-3,
         "residual",
     );
@@ -249,7 +249,7 @@ fn the_container_carrier_turns_alike_to_port_and_starboard() {
     }
     assert_close(
         value(&report, Criterion::TacticalDiameter),
-        5.4713,
+        5.4192,
         2e-3,
         "TD/L",
     );

@@ -48,7 +48,7 @@ fn the_margin_row_for_k_lr_equals_direct_perturbed_trials() {
     let base: Vec<f64> = runs.base.iter().map(|b| b.unwrap()).collect();
     let direct = margins(&trials_of(&file));
     assert_eq!(base, direct);
-    let expected = [1.149, 0.889, 0.786, 15.907, 34.703, 17.355, 4.946];
+    let expected = [1.161, 0.894, 0.795, 15.906, 34.720, 17.380, 5.032];
     for ((b, e), c) in base.iter().zip(expected).zip(Criterion::ALL) {
         common::assert_close(*b, e, 0.001, c.name());
     }
@@ -137,7 +137,7 @@ fn spread_zero_passes_every_criterion_the_tanker_passes() {
     let rates = study.pass_rates();
     assert_eq!(rates.len(), 7);
     // The tanker's values at 15 kn (docs/trials.md), each passing.
-    let values = [3.351, 4.111, 1.714, 4.093, 5.297, 7.645, 10.054];
+    let values = [3.339, 4.106, 1.705, 4.094, 5.280, 7.620, 9.968];
     for (rate, expected) in rates.iter().zip(values) {
         let name = rate.criterion.name();
         assert_eq!((rate.passed, rate.judged), (3, 3), "{name}");
@@ -177,7 +177,7 @@ fn direct_passes(study: &MonteCarlo, criterion: Criterion) -> usize {
 
 #[test]
 fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
-    // Sigma 6 % of every coefficient: the tactical diameter, 0.889 L inside its limit,
+    // Sigma 6 % of every coefficient: the tactical diameter, 0.894 L inside its limit,
     // fails in some samples (found with `quadrant montecarlo --trials`); 3 of the 40
     // drawn ships have no self-propulsion point and are not judged.
     let samples = 40;
@@ -205,7 +205,7 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
         .unwrap();
     let positive = study.values_of(index).iter().filter(|m| **m >= 0.0).count();
     assert_eq!(positive, rate.passed);
-    // The initial turning, 0.786 L inside, holds everywhere.
+    // The initial turning, 0.795 L inside, holds everywhere.
     let initial = &rates[2];
     assert_eq!(initial.criterion, Criterion::InitialTurningReach);
     assert_eq!(initial.probability(), Some(1.0));
@@ -254,7 +254,7 @@ fn sensitivity_of_the_trials_names_every_margin() {
         .collect();
     assert_eq!(keys, expected);
     let tactical = columns[1]["base"].as_f64().unwrap();
-    common::assert_close(tactical, 0.889, 0.001, "tactical diameter margin");
+    common::assert_close(tactical, 0.894, 0.001, "tactical diameter margin");
     assert_eq!(columns[1]["unit"], "L");
 }
 

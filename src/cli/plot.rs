@@ -10,7 +10,8 @@ use quadrant::plot::figures::{Extent, FigureName, LabelledRun, build};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
-    /// fig5, fig6, fig7, fig8, fig9, fig10, trajectory, timeseries or force-history.
+    /// fig5, fig6, fig7, fig8, fig9, fig10, rudder-table, trajectory, timeseries or
+    /// force-history.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<FigureName>())]
     figure: FigureName,
     #[command(flatten)]

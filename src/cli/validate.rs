@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use super::{load_ship, to_json};
+use quadrant::validate::readings::{compare_readings, side_by_side};
 use quadrant::validate::{ReferenceTables, TableReport, validate};
 
 #[derive(Debug, clap::Args)]
@@ -14,6 +15,10 @@ pub struct ValidateArgs {
     /// bundled copies of the paper's tables if omitted.
     #[arg(long, value_name = "DIR")]
     reference: Option<PathBuf>,
+    /// Both readings of the rudder table (Table 3), straight lines and the smooth
+    /// cubic, side by side with each column's signed mean error.
+    #[arg(long = "compare-readings", conflicts_with = "json")]
+    compare_readings: bool,
 }
 
 fn read(dir: &std::path::Path, name: &str) -> Result<String, String> {
@@ -24,26 +29,28 @@ fn read(dir: &std::path::Path, name: &str) -> Result<String, String> {
 
 pub fn run(args: ValidateArgs) -> Result<String, String> {
     let ship = load_ship(None)?;
-    let report = match &args.reference {
-        None => validate(&ship, &ReferenceTables::default()),
+    let texts = match &args.reference {
+        None => None,
         Some(dir) => {
             let t4 = read(dir, "tanker_table4_zigzag.csv")?;
             let t5 = read(dir, "tanker_table5_turning.csv")?;
-            let (n4, n5) = (
-                dir.join("tanker_table4_zigzag.csv"),
-                dir.join("tanker_table5_turning.csv"),
-            );
-            let (n4, n5) = (n4.display().to_string(), n5.display().to_string());
-            validate(
-                &ship,
-                &ReferenceTables {
-                    table4: (&t4, &n4),
-                    table5: (&t5, &n5),
-                },
-            )
+            let n4 = dir.join("tanker_table4_zigzag.csv").display().to_string();
+            let n5 = dir.join("tanker_table5_turning.csv").display().to_string();
+            Some([t4, n4, t5, n5])
         }
+    };
+    let tables = match &texts {
+        None => ReferenceTables::default(),
+        Some([t4, n4, t5, n5]) => ReferenceTables {
+            table4: (t4, n4),
+            table5: (t5, n5),
+        },
+    };
+    if args.compare_readings {
+        let comparison = compare_readings(&ship, &tables).map_err(|e| e.to_string())?;
+        return Ok(side_by_side(&comparison));
     }
-    .map_err(|e| e.to_string())?;
+    let report = validate(&ship, &tables).map_err(|e| e.to_string())?;
     if args.json {
         return to_json(&report);
     }

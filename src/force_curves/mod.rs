@@ -15,6 +15,8 @@
 use std::f64::consts::PI;
 
 use crate::model::ship::Ship;
+
+pub mod rudder_table;
 use crate::model::{Force3, Velocity};
 
 /// Step of the angle grids of Figs. 5, 6, 7, 9 and 10.
@@ -302,7 +304,7 @@ pub fn rudder_characteristics(ship: &Ship) -> RudderCurves {
     // Table breakpoints and their mirror images for flow from astern.
     let breaks: Vec<Abscissa> = rudder
         .table
-        .delta_e_rad
+        .angles_rad()
         .iter()
         .flat_map(|&b| [b, PI - b])
         .map(Abscissa::radians)

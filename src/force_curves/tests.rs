@@ -330,6 +330,16 @@ fn fig10_rudder_curves_at_half_slipstream() {
     }
     let p45 = find(45.0);
     close(p45[0].lift_coefficient, 0.5789 * 3.65, 1e-12, "stall peak");
+    // Between the points the curve follows the file's reading: the tanker's cubic,
+    // above the straight line at 10 deg.
+    let (lift10, _) = tanker().rudder.table.coefficients(10f64.to_radians());
+    assert!(lift10 > 0.2401 * 10.0 / 15.0, "C_LR0(10) = {lift10}");
+    close(
+        find(10.0)[0].lift_coefficient,
+        lift10 * 3.65,
+        1e-12,
+        "C_LR(10)",
+    );
     // Lift jumps sign at 90 deg (flow from astern): both values are there.
     let p90 = find(90.0);
     assert_eq!(p90.len(), 2);

@@ -7,6 +7,7 @@ pub mod forces;
 pub mod hull_lifting;
 pub mod ideal_fluid;
 pub mod motion;
+pub mod pchip;
 pub mod propeller;
 pub mod resistance;
 pub mod rudder;

@@ -1,20 +1,97 @@
 //! Rudder forces with hull and propeller interaction, Eqs. (47)-(57).
 
 use super::atan2::atan2;
+use super::pchip::{self, EndSlope};
 use super::{Force3, Velocity};
 use crate::units::sign_or_plus;
 use std::f64::consts::PI;
 
+/// How Table 3 is read between its points (Sect. 2.2.7: the rudder's coefficients
+/// "must be approximated by multiple piecewise analytical functions or simple tabular
+/// interpolation").
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum TableReading {
+    /// Straight lines between the points.
+    #[default]
+    Linear,
+    /// The shape-preserving piecewise cubic of [`super::pchip`] (Fritsch and Carlson
+    /// 1980): smooth where the points are, flat at the stall's peak, never outside
+    /// the range of an interval's two points.
+    Pchip,
+}
+
 /// Lift and drag coefficients C_LR0, C_DR0 at u_p/ubar_R = 0 (Table 3), tabulated
-/// for 0..90 deg and extended by symmetry to all effective angles.
+/// for 0..90 deg and extended by symmetry to all effective angles. The cubic's
+/// slopes are computed once here, so the fields are private: they could not go stale.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RudderTable {
-    pub delta_e_rad: Vec<f64>,
-    pub lift: Vec<f64>,
-    pub drag: Vec<f64>,
+    delta_e_rad: Vec<f64>,
+    lift: Vec<f64>,
+    drag: Vec<f64>,
+    reading: TableReading,
+    /// d C_LR0 / d delta_e and d C_DR0 / d delta_e at the points (per radian), for
+    /// [`TableReading::Pchip`]; empty for the linear reading.
+    lift_slopes: Vec<f64>,
+    drag_slopes: Vec<f64>,
 }
 
 impl RudderTable {
+    /// The table of (delta_e, C_LR0, C_DR0) points, angles increasing from 0 to
+    /// 90 deg, read as `reading` says. The cubic's end slopes come from the table's
+    /// symmetries: lift is odd through 0 at 0 deg and drag even about 0 and 90 deg;
+    /// at 90 deg the mirrored lift jumps sign, so its slope there uses the data only.
+    pub fn new(
+        delta_e_rad: Vec<f64>,
+        lift: Vec<f64>,
+        drag: Vec<f64>,
+        reading: TableReading,
+    ) -> Self {
+        let (lift_slopes, drag_slopes) = match reading {
+            TableReading::Linear => (Vec::new(), Vec::new()),
+            TableReading::Pchip => (
+                pchip::slopes(&delta_e_rad, &lift, EndSlope::Odd, EndSlope::OneSided),
+                pchip::slopes(&delta_e_rad, &drag, EndSlope::Even, EndSlope::Even),
+            ),
+        };
+        Self {
+            delta_e_rad,
+            lift,
+            drag,
+            reading,
+            lift_slopes,
+            drag_slopes,
+        }
+    }
+
+    /// The same points read another way.
+    pub fn with_reading(&self, reading: TableReading) -> Self {
+        Self::new(
+            self.delta_e_rad.clone(),
+            self.lift.clone(),
+            self.drag.clone(),
+            reading,
+        )
+    }
+
+    /// The table's angles delta_e, radians.
+    pub fn angles_rad(&self) -> &[f64] {
+        &self.delta_e_rad
+    }
+
+    /// C_LR0 at the table's angles.
+    pub fn lift(&self) -> &[f64] {
+        &self.lift
+    }
+
+    /// C_DR0 at the table's angles.
+    pub fn drag(&self) -> &[f64] {
+        &self.drag
+    }
+
+    pub fn reading(&self) -> TableReading {
+        self.reading
+    }
+
     /// (C_LR0, C_DR0) at delta_e in (-pi, pi]. Lift is odd and drag even in delta_e;
     /// for flow from astern (|delta_e| > 90 deg) the table is mirrored:
     /// C_L(d) = -C_L(180 deg - d), C_D(d) = C_D(180 deg - d).
@@ -30,13 +107,14 @@ impl RudderTable {
         (lift * lift_sign * sign_or_plus(delta_e_rad), drag)
     }
 
-    /// Linear interpolation in the table, held constant beyond its ends.
+    /// The table read between its points, held constant beyond its ends.
     fn interpolate(&self, angle_rad: f64) -> (f64, f64) {
         let points = &self.delta_e_rad;
-        let last = points.len().saturating_sub(1);
-        if points.is_empty() {
+        let n = points.len().min(self.lift.len()).min(self.drag.len());
+        if n == 0 {
             return (0.0, 0.0);
         }
+        let last = n - 1;
         if angle_rad <= points[0] {
             return (self.lift[0], self.drag[0]);
         }
@@ -45,15 +123,37 @@ impl RudderTable {
         }
         // A forward scan: the table is short, and successive calls land in the same
         // interval, so the branches predict well.
-        let upper = points
+        let upper = points[..n]
             .iter()
             .position(|&p| p > angle_rad)
             .unwrap_or(last)
             .min(last);
         let lower = upper - 1;
-        let fraction = (angle_rad - points[lower]) / (points[upper] - points[lower]);
-        let lerp = |values: &[f64]| values[lower] + fraction * (values[upper] - values[lower]);
-        (lerp(&self.lift), lerp(&self.drag))
+        let width = points[upper] - points[lower];
+        let fraction = (angle_rad - points[lower]) / width;
+        match self.reading {
+            TableReading::Linear => {
+                let lerp =
+                    |values: &[f64]| values[lower] + fraction * (values[upper] - values[lower]);
+                (lerp(&self.lift), lerp(&self.drag))
+            }
+            TableReading::Pchip => {
+                let cubic = |values: &[f64], slopes: &[f64]| {
+                    pchip::hermite(
+                        fraction,
+                        width,
+                        values[lower],
+                        values[upper],
+                        slopes[lower],
+                        slopes[upper],
+                    )
+                };
+                (
+                    cubic(&self.lift, &self.lift_slopes),
+                    cubic(&self.drag, &self.drag_slopes),
+                )
+            }
+        }
     }
 }
 
@@ -199,15 +299,113 @@ pub fn wrap_angle(angle_rad: f64) -> f64 {
 mod tests {
     use super::*;
 
+    const ANGLES_DEG: [f64; 6] = [0.0, 15.0, 30.0, 45.0, 50.0, 90.0];
+    const LIFT: [f64; 6] = [0.0, 0.2401, 0.4539, 0.5789, 0.296, 0.0329];
+    const DRAG: [f64; 6] = [0.0, 0.0428, 0.1875, 0.425, 0.3057, 0.5096];
+
+    /// Table 3 of the paper, read as `reading` says.
+    fn table_read(reading: TableReading) -> RudderTable {
+        RudderTable::new(
+            ANGLES_DEG.iter().map(|d| d.to_radians()).collect(),
+            LIFT.to_vec(),
+            DRAG.to_vec(),
+            reading,
+        )
+    }
+
     fn table() -> RudderTable {
-        RudderTable {
-            delta_e_rad: [0.0, 15.0, 30.0, 45.0, 50.0, 90.0]
-                .iter()
-                .map(|d: &f64| d.to_radians())
-                .collect(),
-            lift: vec![0.0, 0.2401, 0.4539, 0.5789, 0.296, 0.0329],
-            drag: vec![0.0, 0.0428, 0.1875, 0.425, 0.3057, 0.5096],
+        table_read(TableReading::Linear)
+    }
+
+    /// Both columns at `steps` + 1 angles across each interval of the table, ends
+    /// included: (interval index, lift, drag) per sample.
+    fn sampled(t: &RudderTable, steps: usize) -> Vec<(usize, f64, f64)> {
+        let mut out = Vec::new();
+        for (k, pair) in ANGLES_DEG.windows(2).enumerate() {
+            for i in 0..=steps {
+                let deg = pair[0] + (pair[1] - pair[0]) * i as f64 / steps as f64;
+                let (lift, drag) = t.coefficients(deg.to_radians());
+                out.push((k, lift, drag));
+            }
         }
+        out
+    }
+
+    #[test]
+    fn the_cubic_reading_passes_through_every_point() {
+        let t = table_read(TableReading::Pchip);
+        for ((deg, lift), drag) in ANGLES_DEG.iter().zip(LIFT).zip(DRAG) {
+            let (l, d) = t.coefficients(deg.to_radians());
+            assert!((l - lift).abs() < 1e-14, "C_LR0({deg}) = {l}, not {lift}");
+            assert!((d - drag).abs() < 1e-14, "C_DR0({deg}) = {d}, not {drag}");
+        }
+    }
+
+    #[test]
+    fn the_cubic_reading_is_monotone_with_no_extremum_inside_an_interval() {
+        let t = table_read(TableReading::Pchip);
+        let samples = sampled(&t, 400);
+        for column in [0usize, 1] {
+            let (values, name) = if column == 0 {
+                (&LIFT, "C_LR0")
+            } else {
+                (&DRAG, "C_DR0")
+            };
+            for (k, pair) in values.windows(2).enumerate() {
+                let direction = (pair[1] - pair[0]).signum();
+                let curve: Vec<f64> = samples
+                    .iter()
+                    .filter(|s| s.0 == k)
+                    .map(|s| if column == 0 { s.1 } else { s.2 })
+                    .collect();
+                // Monotone in the data's direction: no step goes back, so no
+                // extremum lies inside and the curve stays between the two points.
+                for step in curve.windows(2) {
+                    assert!(
+                        (step[1] - step[0]) * direction >= -1e-15,
+                        "{name} turns inside {}..{} deg",
+                        ANGLES_DEG[k],
+                        ANGLES_DEG[k + 1]
+                    );
+                }
+                let (low, high) = (pair[0].min(pair[1]), pair[0].max(pair[1]));
+                assert!(curve.iter().all(|&v| v >= low - 1e-15 && v <= high + 1e-15));
+            }
+        }
+    }
+
+    #[test]
+    fn the_cubic_reading_bends_as_the_points_do() {
+        // The lift points are concave up to the peak, the drag points convex: the
+        // cubic lies above the chord for lift and below it for drag between 0 and
+        // 30 deg; at 5 deg the drag is less than half the straight line's.
+        let linear = table();
+        let cubic = table_read(TableReading::Pchip);
+        for deg in [5.0f64, 10.0, 20.0, 25.0] {
+            let (l_lin, d_lin) = linear.coefficients(deg.to_radians());
+            let (l_cub, d_cub) = cubic.coefficients(deg.to_radians());
+            assert!(l_cub > l_lin && d_cub < d_lin, "at {deg} deg");
+        }
+        let (_, d5) = cubic.coefficients(5f64.to_radians());
+        let (_, d5_linear) = linear.coefficients(5f64.to_radians());
+        assert!(d5 < 0.5 * d5_linear, "C_DR0(5) = {d5} against {d5_linear}");
+    }
+
+    #[test]
+    fn the_cubic_reading_keeps_the_symmetries() {
+        let t = table_read(TableReading::Pchip);
+        let at = |deg: f64| t.coefficients(deg.to_radians());
+        let (l, d) = at(22.5);
+        assert_eq!(at(-22.5), (-l, d));
+        let (l160, d160) = at(160.0);
+        let (l20, d20) = at(20.0);
+        assert!((l160 + l20).abs() < 1e-12 && (d160 - d20).abs() < 1e-12);
+        // Lift odd and drag even through 0 deg with no kink: one slope either side.
+        let e = 1e-7f64;
+        let (l_plus, d_plus) = at(e.to_degrees());
+        assert!((l_plus / e - 0.2401 / 15f64.to_radians()).abs() < 1e-5);
+        assert!(d_plus / e < 1e-5);
+        assert_eq!(t.with_reading(TableReading::Linear), table());
     }
 
     fn rudder() -> Rudder {

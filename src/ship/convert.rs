@@ -11,13 +11,14 @@ use crate::model::hull_lifting::HullLifting;
 use crate::model::ideal_fluid::IdealFluid;
 use crate::model::propeller::{Propeller, PropellerCurve};
 use crate::model::resistance::Resistance;
-use crate::model::rudder::{Rudder, RudderTable};
+use crate::model::rudder::{Rudder, RudderTable, TableReading};
 use crate::model::ship::Ship;
 use crate::units::{GRAVITY_M_S2, WATER_DENSITY_KG_M3, knots_to_m_s, rpm_to_rps};
 
 use super::file::{
     CrossFlowFile, HullLiftingFile, IdealFluidFile, PropellerCurveFile, PropellerFile,
-    ResistancePolynomialFile, RudderFile, ShipFile, SteeringGearFile, TurbineFile,
+    ResistancePolynomialFile, RudderFile, ShipFile, SteeringGearFile, TableInterpolation,
+    TurbineFile,
 };
 
 impl Ship {
@@ -160,16 +161,25 @@ pub fn rudder(file: &RudderFile, length_m: f64) -> Rudder {
         k_lr: file.k_LR,
         k_dr: file.k_DR,
         k_nr: file.k_NR,
-        table: RudderTable {
-            delta_e_rad: file
-                .table
+        table: RudderTable::new(
+            file.table
                 .delta_e_deg
                 .iter()
                 .map(|d| d.to_radians())
                 .collect(),
-            lift: file.table.C_LR0.clone(),
-            drag: file.table.C_DR0.clone(),
-        },
+            file.table.C_LR0.clone(),
+            file.table.C_DR0.clone(),
+            table_reading(file.table.interpolation),
+        ),
+    }
+}
+
+/// The table's reading; straight lines where the file does not say, as before the
+/// key existed.
+pub fn table_reading(interpolation: Option<TableInterpolation>) -> TableReading {
+    match interpolation {
+        None | Some(TableInterpolation::Linear) => TableReading::Linear,
+        Some(TableInterpolation::Pchip) => TableReading::Pchip,
     }
 }
 
@@ -253,5 +263,31 @@ mod tests {
         assert!((ship.rudder.x_r_m - file.rudder.x_R_bis * d.Lpp_m).abs() < 1e-12);
         assert!((ship.turbine.rated_power_w - file.turbine.P_rated_kW * 1e3).abs() < 1e-6);
         assert_eq!(ship.hull_lifting.k, file.hull_lifting.k);
+    }
+
+    #[test]
+    fn the_table_reading_follows_the_file_and_its_edited_points() {
+        let mut file = match super::super::io::bundled_tanker() {
+            Ok(f) => f,
+            Err(e) => panic!("{e}"),
+        };
+        file.rudder.table.interpolation = None;
+        assert_eq!(
+            Ship::from_file(&file).rudder.table.reading(),
+            TableReading::Linear
+        );
+        file.rudder.table.interpolation = Some(TableInterpolation::Pchip);
+        let ship = Ship::from_file(&file);
+        assert_eq!(ship.rudder.table.reading(), TableReading::Pchip);
+        let at = |ship: &Ship, deg: f64| ship.rudder.table.coefficients(deg.to_radians()).0;
+        // A sensitivity step or a Monte Carlo draw moves a point: the cubic passes
+        // through the moved point, and its slopes, computed anew, carry the change
+        // into the neighbouring intervals.
+        file.rudder.table.C_LR0[1] *= 1.01;
+        let edited = Ship::from_file(&file);
+        assert!((at(&edited, 15.0) - 0.2401 * 1.01).abs() < 1e-12);
+        assert!(at(&edited, 10.0) > at(&ship, 10.0));
+        assert!(at(&edited, 20.0) > at(&ship, 20.0));
+        assert_eq!(at(&edited, 30.0), at(&ship, 30.0));
     }
 }

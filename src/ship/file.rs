@@ -192,6 +192,20 @@ pub struct RudderTableFile {
     pub delta_e_deg: Vec<f64>,
     pub C_LR0: Vec<f64>,
     pub C_DR0: Vec<f64>,
+    /// How the table is read between its points; straight lines where absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub interpolation: Option<TableInterpolation>,
+}
+
+/// `rudder.table.interpolation`: Sect. 2.2.7 allows "multiple piecewise analytical
+/// functions or simple tabular interpolation" of Table 3.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TableInterpolation {
+    /// Straight lines between the points.
+    Linear,
+    /// The shape-preserving piecewise cubic of Fritsch and Carlson (1980).
+    Pchip,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -154,7 +154,7 @@ fn the_trials_view_judges_the_edited_ship_beside_the_file_values() {
         )
     };
     let (file_td, file_loop) = td(harness.state(), RunIdentity::FileValues);
-    assert!((file_td - 4.1112).abs() < 2e-3, "{file_td}");
+    assert!((file_td - 4.1059).abs() < 2e-3, "{file_td}");
     assert_eq!(file_loop, 0.0);
     assert_eq!(
         td(harness.state(), RunIdentity::Edited),

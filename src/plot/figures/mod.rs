@@ -13,6 +13,7 @@ pub mod live;
 pub mod monte_carlo;
 pub mod playback;
 pub mod propulsion;
+pub mod rudder_table;
 pub mod style;
 pub mod timeseries;
 pub mod tornado;
@@ -77,19 +78,22 @@ pub enum FigureName {
     Fig8,
     Fig9,
     Fig10,
+    /// Table 3's points and both readings of the rudder table between them.
+    RudderTable,
     Trajectory,
     Timeseries,
     ForceHistory,
 }
 
 impl FigureName {
-    pub const ALL: [FigureName; 9] = [
+    pub const ALL: [FigureName; 10] = [
         FigureName::Fig5,
         FigureName::Fig6,
         FigureName::Fig7,
         FigureName::Fig8,
         FigureName::Fig9,
         FigureName::Fig10,
+        FigureName::RudderTable,
         FigureName::Trajectory,
         FigureName::Timeseries,
         FigureName::ForceHistory,
@@ -104,6 +108,7 @@ impl FigureName {
             FigureName::Fig8 => "fig8",
             FigureName::Fig9 => "fig9",
             FigureName::Fig10 => "fig10",
+            FigureName::RudderTable => "rudder-table",
             FigureName::Trajectory => "trajectory",
             FigureName::Timeseries => "timeseries",
             FigureName::ForceHistory => "force-history",
@@ -111,7 +116,7 @@ impl FigureName {
     }
 
     /// All names, in order.
-    pub fn names() -> [&'static str; 9] {
+    pub fn names() -> [&'static str; 10] {
         Self::ALL.map(Self::name)
     }
 
@@ -145,7 +150,7 @@ impl FromStr for FigureName {
     }
 }
 
-/// Builds a figure. Figs. 5-10 ignore `runs`; the trajectory draws the ship's
+/// Builds a figure. Figs. 5-10 and the rudder table ignore `runs`; the trajectory draws the ship's
 /// outline (Lpp by B) along each run.
 pub fn build(name: FigureName, ship: &Ship, runs: &[LabelledRun]) -> Figure {
     match name {
@@ -155,6 +160,7 @@ pub fn build(name: FigureName, ship: &Ship, runs: &[LabelledRun]) -> Figure {
         FigureName::Fig8 => cross_flow::fig8(ship),
         FigureName::Fig9 => propulsion::fig9(ship),
         FigureName::Fig10 => propulsion::fig10(ship),
+        FigureName::RudderTable => rudder_table::figure(ship),
         FigureName::Trajectory => trajectory::figure(runs, HullOutline::of_ship(ship)),
         FigureName::Timeseries => timeseries::figure(runs),
         FigureName::ForceHistory => force_history::figure(runs, None),
@@ -186,7 +192,7 @@ mod tests {
         }
         assert_eq!(
             FigureName::names().join(" "),
-            "fig5 fig6 fig7 fig8 fig9 fig10 trajectory timeseries force-history"
+            "fig5 fig6 fig7 fig8 fig9 fig10 rudder-table trajectory timeseries force-history"
         );
         assert!(FigureName::Trajectory.uses_runs());
         assert!(!FigureName::Fig9.uses_runs());

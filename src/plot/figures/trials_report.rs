@@ -396,7 +396,7 @@ mod tests {
         assert_eq!(verdicts.y.categories.len(), 7);
         assert_eq!(
             verdicts.y.categories[0].1,
-            "advance 3.35 / 4.5 L: pass, port"
+            "advance 3.34 / 4.5 L: pass, port"
         );
         assert!(
             verdicts
@@ -404,9 +404,9 @@ mod tests {
                 .iter()
                 .all(|s| s.fill == PASS_COLOR.with_alpha(200))
         );
-        // The advance bar reaches 3.35 / 4.5 = 74.5 % of its limit.
+        // The advance bar reaches 3.3395 / 4.5 = 74.2 % of its limit.
         let right = verdicts.shapes[0].points[1][0];
-        assert!((right - 74.47).abs() < 0.05, "{right}");
+        assert!((right - 74.21).abs() < 0.05, "{right}");
         // Four marks on each turning circle, and both spiral passes.
         assert_eq!(page.panels[1].arrows.len(), 8);
         assert_eq!(page.panels[1].arrows[0].label, "90°");
