@@ -684,3 +684,21 @@ fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
     );
     assert_one_line_error(&["trials", "--speed-kn", "0"], "speed above 0 kn");
 }
+
+#[test]
+fn validate_compares_the_two_readings_of_the_rudder_table() {
+    let (code, out, stderr) = output(&["validate", "--compare-readings"]);
+    assert_eq!(code, 0, "{stderr}");
+    // The summary first (docs/model.md quotes it), then every cell both ways.
+    assert!(
+        out.starts_with("| table, column | cells | linear | pchip |\n"),
+        "{out}"
+    );
+    assert!(out.contains("| **Table 4** median / max \\|error\\| | 196 | 0.76 / 3.13 % |"));
+    assert!(
+        out.contains("\nTable 5, turning circles (signed error"),
+        "{out}"
+    );
+    assert!(out.contains("  condition=CSRS delta_deg=-35.0\n"), "{out}");
+    assert_one_line_error(&["validate", "--compare-readings", "--json"], "--json");
+}

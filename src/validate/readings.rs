@@ -2,8 +2,6 @@
 //! shape-preserving cubic, `src/model/pchip.rs`), with the signed mean error of
 //! each column: the evidence for the tanker's `rudder.table.interpolation`.
 
-use std::fmt::Write;
-
 use super::{ReferenceTables, TableReport, ValidateError, ValidationReport, validate};
 use crate::model::rudder::TableReading;
 use crate::model::ship::Ship;
@@ -104,19 +102,23 @@ pub fn summary_markdown(comparison: &ReadingComparison) -> String {
         ),
     ] {
         let cells: usize = linear.rows.iter().map(|r| r.cells.len()).sum();
-        let _ = writeln!(
-            out,
-            "| **{name}** median / max \\|error\\| | {cells} | {:.2} / {:.2} % | {:.2} / {:.2} % |",
-            linear.median_abs_err_pct,
-            linear.max_abs_err_pct,
-            pchip.median_abs_err_pct,
-            pchip.max_abs_err_pct
+        line(
+            &mut out,
+            format!(
+                "| **{name}** median / max \\|error\\| | {cells} | {:.2} / {:.2} % | {:.2} / {:.2} % |",
+                linear.median_abs_err_pct,
+                linear.max_abs_err_pct,
+                pchip.median_abs_err_pct,
+                pchip.max_abs_err_pct
+            ),
         );
         for mean in column_means(linear, pchip) {
-            let _ = writeln!(
-                out,
-                "| {name} `{}` signed mean | {} | {:+.2} % | {:+.2} % |",
-                mean.column, mean.cells, mean.linear_pct, mean.pchip_pct
+            line(
+                &mut out,
+                format!(
+                    "| {name} `{}` signed mean | {} | {:+.2} % | {:+.2} % |",
+                    mean.column, mean.cells, mean.linear_pct, mean.pchip_pct
+                ),
             );
         }
     }
@@ -138,34 +140,44 @@ pub fn side_by_side(comparison: &ReadingComparison) -> String {
             &comparison.pchip.table5,
         ),
     ] {
-        let _ = writeln!(
-            out,
-            "\n{name} (signed error = (simulated - paper) / |paper|)"
+        line(
+            &mut out,
+            format!("\n{name} (signed error = (simulated - paper) / |paper|)"),
         );
         for (row_l, row_p) in linear.rows.iter().zip(&pchip.rows) {
-            let _ = writeln!(out, "  {}", row_l.label);
-            let _ = writeln!(
-                out,
-                "    {:<20} {:>10}  {:>10} {:>9}  {:>10} {:>9}",
-                "column", "paper", "linear", "error", "pchip", "error"
+            line(&mut out, format!("  {}", row_l.label));
+            line(
+                &mut out,
+                format!(
+                    "    {:<20} {:>10}  {:>10} {:>9}  {:>10} {:>9}",
+                    "column", "paper", "linear", "error", "pchip", "error"
+                ),
             );
             for (cell_l, cell_p) in row_l.cells.iter().zip(&row_p.cells) {
                 let value = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
                 let error = |paper: f64, v: Option<f64>| {
                     signed_error_pct(paper, v).map_or("-".to_string(), |e| format!("{e:+.2} %"))
                 };
-                let _ = writeln!(
-                    out,
-                    "    {:<20} {:>10}  {:>10} {:>9}  {:>10} {:>9}",
-                    cell_l.column,
-                    cell_l.paper,
-                    value(cell_l.simulated),
-                    error(cell_l.paper, cell_l.simulated),
-                    value(cell_p.simulated),
-                    error(cell_p.paper, cell_p.simulated),
+                line(
+                    &mut out,
+                    format!(
+                        "    {:<20} {:>10}  {:>10} {:>9}  {:>10} {:>9}",
+                        cell_l.column,
+                        cell_l.paper,
+                        value(cell_l.simulated),
+                        error(cell_l.paper, cell_l.simulated),
+                        value(cell_p.simulated),
+                        error(cell_p.paper, cell_p.simulated),
+                    ),
                 );
             }
         }
     }
     out
+}
+
+/// Appends `text` and a line break.
+fn line(out: &mut String, text: String) {
+    out.push_str(&text);
+    out.push('\n');
 }
