@@ -678,7 +678,7 @@ fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
     assert_eq!(lines[0], "name,value,limit,margin,unit,pass,side");
     assert_eq!(lines.len(), 8);
     assert!(
-        lines[7].starts_with("stopping_track_reach_over_L,10.05"),
+        lines[7].starts_with("stopping_track_reach_over_L,9.968"),
         "{}",
         lines[7]
     );
@@ -1133,4 +1133,22 @@ fn messages_show_numbers_short_and_name_no_rust_type() {
         "in [telegraph]: field `rpm`: invalid type: integer `3`, expected a table",
     );
     assert!(!line.contains("struct"), "{line}");
+}
+
+#[test]
+fn validate_compares_the_two_readings_of_the_rudder_table() {
+    let (code, out, stderr) = output(&["validate", "--compare-readings"]);
+    assert_eq!(code, 0, "{stderr}");
+    // The summary first (docs/model.md quotes it), then every cell both ways.
+    assert!(
+        out.starts_with("| table, column | cells | linear | pchip |\n"),
+        "{out}"
+    );
+    assert!(out.contains("| **Table 4** median / max \\|error\\| | 196 | 0.76 / 3.13 % |"));
+    assert!(
+        out.contains("\nTable 5, turning circles (signed error"),
+        "{out}"
+    );
+    assert!(out.contains("  condition=CSRS delta_deg=-35.0\n"), "{out}");
+    assert_one_line_error(&["validate", "--compare-readings", "--json"], "--json");
 }

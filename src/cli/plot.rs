@@ -16,7 +16,8 @@ use quadrant::ship::io::{BUNDLED_SHIPS, bundled_ship, load_ship_file};
 
 #[derive(Debug, clap::Args)]
 pub struct PlotArgs {
-    /// fig5, fig6, fig7, fig8, fig9, fig10, trajectory, timeseries or force-history.
+    /// fig5, fig6, fig7, fig8, fig9, fig10, rudder-table, trajectory, timeseries or
+    /// force-history.
     #[arg(long, value_name = "NAME", value_parser = |s: &str| s.parse::<FigureName>())]
     figure: FigureName,
     #[command(flatten)]
