@@ -28,7 +28,7 @@ pub struct SelfPropulsionPoint {
     pub power_fraction_of_one_turbine: f64,
 }
 
-#[derive(Debug, Error, PartialEq)]
+#[derive(Debug, Error, Clone, PartialEq)]
 pub enum SelfPropulsionError {
     #[error("no propeller rate up to {max_rpm:.0} RPM balances the resistance at {speed_kn:.2} kn")]
     NoRate { speed_kn: f64, max_rpm: f64 },

@@ -118,6 +118,10 @@ impl StudySubject {
             StudySubject::Trials => {
                 let report =
                     run_trial_set(ship, condition, ship.approach_speed_m_s, &Trial::CRITERIA)?;
+                // A study counts the ship as failed by its first failed trial's cause.
+                if let Some(failure) = report.first_failure() {
+                    return Err(failure.into());
+                }
                 let values = offered
                     .iter()
                     .map(|c| {

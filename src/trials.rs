@@ -40,7 +40,7 @@ pub const PULLOUT_RUDDER_DEG: f64 = 20.0;
 /// The heading changes at which the poster gives the turn's time and speed.
 pub const POSTER_HEADINGS_DEG: [f64; 4] = [90.0, 180.0, 270.0, 360.0];
 
-#[derive(Debug, Error)]
+#[derive(Debug, Error, Clone, PartialEq)]
 pub enum TrialsError {
     #[error("the trials need a test speed above 0 kn")]
     NoSpeed,
@@ -177,11 +177,32 @@ pub struct TrialsReport {
     pub pullout: PulloutResult,
     /// Every run, in the order of the set run ([`Trial::ALL`] for [`run_trials`]).
     pub runs: Vec<(Trial, ManeuverRun)>,
+    /// The trials that failed (a ship that stops making way, a run out of budget), in
+    /// the set's order: their criteria have no value and fail, the rest stand.
+    pub failures: Vec<(Trial, ManeuverError)>,
 }
 
 impl TrialsReport {
     pub fn run(&self, trial: Trial) -> Option<&ManeuverRun> {
         self.runs.iter().find(|(t, _)| *t == trial).map(|(_, r)| r)
+    }
+
+    /// Why `trial` failed, if it did.
+    pub fn failure(&self, trial: Trial) -> Option<&ManeuverError> {
+        self.failures
+            .iter()
+            .find(|(t, _)| *t == trial)
+            .map(|(_, e)| e)
+    }
+
+    /// The first failed trial as an error ([`TrialsError::Run`]), if any.
+    pub fn first_failure(&self) -> Option<TrialsError> {
+        self.failures
+            .first()
+            .map(|(trial, source)| TrialsError::Run {
+                trial: trial.title(),
+                source: source.clone(),
+            })
     }
 
     /// Every criterion holds.
@@ -266,9 +287,11 @@ pub fn run_trials(
 }
 
 /// Runs the trials of `set` in parallel at `speed_m_s` and judges every criterion on
-/// them. A criterion whose trials are not in the set has no value and fails; the
-/// spiral and pull-out results stay empty unless the set has them. With
-/// [`Trial::CRITERIA`] it is the MSC.137 verdict without the spiral and pull-out.
+/// them. A criterion whose trials are not in the set, or failed, has no value and
+/// fails; the spiral and pull-out results stay empty unless the set has them. A trial
+/// that fails is kept in [`TrialsReport::failures`] and the rest go on; only when
+/// every trial fails is the first failure the error. With [`Trial::CRITERIA`] it is
+/// the MSC.137 verdict without the spiral and pull-out.
 pub fn run_trial_set(
     ship: &Ship,
     condition: Condition,
@@ -283,7 +306,7 @@ pub fn run_trial_set(
         EngineControl::ConstantSteam => condition,
         EngineControl::ConstantRate => Condition::Csrs,
     };
-    let runs = set
+    let results = set
         .par_iter()
         .map(|&trial| {
             let run_condition = match trial {
@@ -292,18 +315,28 @@ pub fn run_trial_set(
             };
             let mut setup = RunSetup::new(ship, run_condition, trial.maneuver(max_rudder));
             setup.approach_speed_m_s = speed_m_s;
-            simulate(ship, &setup)
-                .map(|run| (trial, run))
-                .map_err(|source| TrialsError::Run {
-                    trial: trial.title(),
-                    source,
-                })
+            (trial, simulate(ship, &setup))
         })
-        .collect::<Vec<_>>()
-        // The first failure in the set's order, not the first to finish, so that the
-        // message is the same on every run.
+        // In the set's order, not the order they finish, so that the report and its
+        // messages are the same on every run.
+        .collect::<Vec<_>>();
+    let (runs, failures): (Vec<_>, Vec<_>) = results.into_iter().partition(|(_, r)| r.is_ok());
+    let runs: Vec<(Trial, ManeuverRun)> = runs
         .into_iter()
-        .collect::<Result<Vec<_>, _>>()?;
+        .filter_map(|(t, r)| r.ok().map(|r| (t, r)))
+        .collect();
+    let failures: Vec<(Trial, ManeuverError)> = failures
+        .into_iter()
+        .filter_map(|(t, r)| r.err().map(|e| (t, e)))
+        .collect();
+    if runs.is_empty()
+        && let Some((trial, source)) = failures.first().cloned()
+    {
+        return Err(TrialsError::Run {
+            trial: trial.title(),
+            source,
+        });
+    }
     let length_m = ship.hull.length_m;
     let mut report = TrialsReport {
         ship_name: ship.name.clone(),
@@ -316,6 +349,7 @@ pub fn run_trial_set(
         spiral: SpiralResult::default(),
         pullout: PulloutResult::default(),
         runs,
+        failures,
     };
     if let Some(Characteristics::Spiral(s)) = report.run(Trial::Spiral).map(Characteristics::of) {
         report.spiral = s;

@@ -8,7 +8,7 @@
 
 mod cli_support;
 
-use cli_support::{assert_one_line_error, output, quadrant};
+use cli_support::{assert_one_line_error, one_line_error, output, output_in, quadrant};
 use predicates::prelude::*;
 
 #[test]
@@ -683,4 +683,100 @@ fn trials_writes_the_criteria_csv_and_refuses_no_speed() {
         lines[7]
     );
     assert_one_line_error(&["trials", "--speed-kn", "0"], "speed above 0 kn");
+}
+
+/// The bundled tanker with `from` replaced by `to` (it must occur), as `name` in `dir`.
+fn tanker_variant(dir: &std::path::Path, name: &str, from: &str, to: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/tanker.toml");
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(text.contains(from), "{from}");
+    let variant = dir.join(name);
+    std::fs::write(&variant, text.replacen(from, to, 1)).unwrap();
+    variant.to_str().unwrap().to_owned()
+}
+
+#[test]
+fn runs_the_ship_cannot_complete_end_with_one_line() {
+    for (spec, needle) in [
+        (
+            "pullout:20",
+            "a pull-out at 0.001 kn holds its orders at least",
+        ),
+        (
+            "spiral:25",
+            "a direct spiral at 0.001 kn holds its orders at least",
+        ),
+        (
+            "reverse-spiral:0.3",
+            "a reverse spiral at 0.001 kn holds its orders at least",
+        ),
+    ] {
+        let args = [
+            "run",
+            "--condition",
+            "csrs",
+            "--speed-kn",
+            "0.001",
+            "--maneuver",
+            spec,
+        ];
+        assert_one_line_error(&args, needle);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let k_pr = tanker_variant(dir.path(), "k_pr.toml", "k_PR = 0.87", "k_PR = 1.566");
+    one_line_error(
+        &[
+            "run",
+            "--ship",
+            &k_pr,
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+        ],
+        Some(dir.path()),
+        "turning:-35: the ship stopped making way at t = 1255 s: u = 0 with the propeller ahead; the turning circle is not defined",
+    );
+    let ct = tanker_variant(dir.path(), "ct.toml", "const = -0.833", "const = 0");
+    let line = one_line_error(
+        &[
+            "run",
+            "--ship",
+            &ct,
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "turning:-35",
+        ],
+        Some(dir.path()),
+        "its steps collapsed",
+    );
+    assert!(line.contains("steps where a run of"), "{line}");
+}
+
+#[test]
+fn trials_go_on_past_the_trials_a_ship_cannot_complete() {
+    let (code, stdout, stderr) = output(&["trials", "--speed-kn", "0.01"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        stdout
+            .contains("  failed: the direct spiral: a direct spiral at 0.010 kn holds its orders"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("  failed: the pull-out: a pull-out at 0.010 kn holds its orders"),
+        "{stdout}"
+    );
+    assert!(!stdout.contains("Direct spiral to"), "{stdout}");
+    let dir = tempfile::tempdir().unwrap();
+    let k_pr = tanker_variant(dir.path(), "k_pr.toml", "k_PR = 0.87", "k_PR = 1.566");
+    let (code, stdout, stderr) = output_in(dir.path(), &["trials", "--ship", &k_pr, "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    let json: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let failed = json["failed"].as_array().unwrap();
+    assert!(!failed.is_empty(), "{json}");
+    for f in failed {
+        assert_eq!(f["cause"], "the ship stopped making way", "{f}");
+    }
+    assert_eq!(json["pass"], false);
 }

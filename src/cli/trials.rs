@@ -10,7 +10,7 @@ use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::pullout::PulloutSide;
 use quadrant::characteristics::spiral::SpiralPoint;
 use quadrant::condition::Condition;
-use quadrant::trials::{Side, TrialsReport, Verdict, run_trials};
+use quadrant::trials::{Side, Trial, TrialsReport, Verdict, run_trials};
 use quadrant::units::{m_s_to_knots, rad_to_deg};
 
 #[derive(Debug, clap::Args)]
@@ -170,7 +170,7 @@ fn report_json(report: &TrialsReport, speed_source: &str) -> Value {
     let spiral = &report.spiral;
     let pullout = &report.pullout;
     let stop = report.crash_stop();
-    json!({
+    let mut json = json!({
         "ship": report.ship_name,
         "condition": report.condition.name(),
         "crash_stop_condition": report.crash_stop_condition.name(),
@@ -203,7 +203,22 @@ fn report_json(report: &TrialsReport, speed_source: &str) -> Value {
             "head_reach_m": number(stop.and_then(|s| s.head_reach_m)),
             "track_reach_m": number(stop.and_then(|s| s.track_reach_m)),
         },
-    })
+    });
+    // Only where a trial failed, so that a complete report reads as it always has.
+    if !report.failures.is_empty() {
+        json["failed"] = report
+            .failures
+            .iter()
+            .map(|(trial, error)| {
+                json!({
+                    "trial": trial.title(),
+                    "cause": error.cause().name(),
+                    "message": error.to_string(),
+                })
+            })
+            .collect();
+    }
+    json
 }
 
 fn criteria_csv(report: &TrialsReport) -> Result<Vec<u8>, String> {
@@ -265,8 +280,15 @@ fn report_text(report: &TrialsReport, speed_source: &str) -> String {
         if report.pass() { "PASS" } else { "FAIL" },
         report.verdicts.len()
     ));
+    for (trial, error) in &report.failures {
+        out.push_str(&format!("  failed: the {}: {error}\n", trial.title()));
+    }
+    if !report.failures.is_empty() {
+        out.push('\n');
+    }
     let s = &report.spiral;
-    out.push_str(&format!(
+    if report.failure(Trial::Spiral).is_none() {
+        out.push_str(&format!(
         "Direct spiral to {} deg: loop width {:.3} deg, height {:.4} deg/s (r' {:.4}), neutral rudder {} deg, {} unsteady steps\n",
         quadrant::trials::SPIRAL_MAX_RUDDER_DEG,
         rad_to_deg(s.loop_width_rad),
@@ -275,6 +297,7 @@ fn report_text(report: &TrialsReport, speed_source: &str) -> String {
         shown(s.neutral_rudder_angle_rad.map(rad_to_deg)),
         s.unsteady_steps(),
     ));
+    }
     for (side, name) in [
         (report.pullout.starboard, "starboard"),
         (report.pullout.port, "port"),

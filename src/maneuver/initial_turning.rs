@@ -27,9 +27,7 @@ pub fn run(
     turning: &InitialTurning,
     duration_s: Option<f64>,
 ) -> Result<(), SimulationError> {
-    simulator.order_helm(turning.rudder_angle_rad);
-    if let Some(duration) = duration_s {
-        simulator.advance(duration, None)?;
+    if super::turning::put_helm_over(simulator, turning.rudder_angle_rad, duration_s)? {
         return Ok(());
     }
     let target = turning.final_heading_rad();

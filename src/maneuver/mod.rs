@@ -19,27 +19,93 @@ use crate::condition::{Condition, EngineControl};
 use crate::model::motion::ShipState;
 use crate::model::ship::Ship;
 use crate::self_propulsion::{SelfPropulsionError, SelfPropulsionPoint, self_propulsion_point};
+use crate::simulation::budget::BudgetCause;
 use crate::simulation::controls::{EngineSetting, Ramp};
 use crate::simulation::history::History;
 use crate::simulation::{Integrator, SimulationError, Simulator};
 pub use orders::OrderSchedule;
 pub use spec::Maneuver;
 
-#[derive(Debug, Error)]
+#[derive(Debug, Error, Clone, PartialEq)]
 pub enum ManeuverError {
     #[error(transparent)]
     SelfPropulsion(#[from] SelfPropulsionError),
     #[error(transparent)]
     Simulation(#[from] SimulationError),
+    #[error(transparent)]
+    Stopped(#[from] Stopped),
     #[error("{0}")]
     Invalid(String),
 }
 
-/// The longest run Quadrant records, in seconds (about 28 hours). The history keeps a
-/// sample at least every 4 s, and a run of 10^7 s peaked at 1.26 GB, so this bounds a
-/// run's history to about 13 MB; a longer `duration_s` is refused instead of growing
-/// without bound.
-pub const MAX_RUN_DURATION_S: f64 = 100_000.0;
+/// A maneuver whose definition this ship cannot meet: said when it shows, before the
+/// run outgrows its budget.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum Stopped {
+    /// The ship lost its headway in a maneuver measured on a ship under way.
+    #[error(
+        "the ship stopped making way at t = {time_s:.0} s: u = 0 with the propeller {propeller}; the {maneuver} is not defined"
+    )]
+    NoWay {
+        time_s: f64,
+        maneuver: &'static str,
+        /// "ahead" or "astern", the shaft's sense.
+        propeller: &'static str,
+    },
+    /// The holds of a spiral or pull-out, in ship times L / U0, outlast the longest
+    /// run at this approach speed.
+    #[error(
+        "{maneuver} at {speed_kn:.3} kn holds its orders at least {needed_s:.0} s in all ({ship_times} L/U0), beyond the longest run Quadrant records ({MAX_RUN_DURATION_S} s): give an approach speed of at least {min_speed_kn:.2} kn"
+    )]
+    TooSlow {
+        maneuver: &'static str,
+        speed_kn: f64,
+        needed_s: f64,
+        ship_times: f64,
+        min_speed_kn: f64,
+    },
+}
+
+/// Why a run failed, by kind: what a study counts its failed runs by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum FailureCause {
+    Invalid,
+    NoSelfPropulsion,
+    Diverged,
+    Budget(BudgetCause),
+    NoWay,
+    TooSlow,
+}
+
+impl FailureCause {
+    /// In a few words, for a study's count of failed runs.
+    pub fn name(self) -> &'static str {
+        match self {
+            FailureCause::Invalid => "invalid setup",
+            FailureCause::NoSelfPropulsion => "no self-propulsion point",
+            FailureCause::Diverged => "the simulation diverged",
+            FailureCause::Budget(cause) => cause.name(),
+            FailureCause::NoWay => "the ship stopped making way",
+            FailureCause::TooSlow => "too slow for the maneuver's holds",
+        }
+    }
+}
+
+impl ManeuverError {
+    pub fn cause(&self) -> FailureCause {
+        match self {
+            ManeuverError::SelfPropulsion(_) => FailureCause::NoSelfPropulsion,
+            ManeuverError::Simulation(e) => e
+                .budget_cause()
+                .map_or(FailureCause::Diverged, FailureCause::Budget),
+            ManeuverError::Stopped(Stopped::NoWay { .. }) => FailureCause::NoWay,
+            ManeuverError::Stopped(Stopped::TooSlow { .. }) => FailureCause::TooSlow,
+            ManeuverError::Invalid(_) => FailureCause::Invalid,
+        }
+    }
+}
+
+pub use crate::simulation::budget::MAX_RUN_DURATION_S;
 
 /// Everything a run needs besides the ship.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,8 +218,9 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
                 .to_owned(),
         ));
     }
-    let (mut simulator, approach) = start(ship, setup)?;
     let steadiness = steady::Steadiness::new(ship.hull.length_m, setup.approach_speed_m_s);
+    check_holds(ship, setup, &steadiness)?;
+    let (mut simulator, approach) = start(ship, setup)?;
     let mut steps = Vec::new();
     match &setup.maneuver {
         Maneuver::Zigzag(z) => zigzag::run(&mut simulator, z, setup.duration_s)?,
@@ -176,5 +243,47 @@ pub fn simulate(ship: &Ship, setup: &RunSetup) -> Result<ManeuverRun, ManeuverEr
         history: simulator.into_history(),
         length_m: ship.hull.length_m,
         steps,
+    })
+}
+
+/// Refuses a spiral, reverse spiral or pull-out whose shortest holds, in ship times
+/// L / U0 ([`steady`]), outlast [`MAX_RUN_DURATION_S`] at this approach speed (a
+/// pull-out below 0.13 kn for the tanker): its steady states cannot be recorded.
+fn check_holds(
+    ship: &Ship,
+    setup: &RunSetup,
+    steadiness: &steady::Steadiness,
+) -> Result<(), Stopped> {
+    let (maneuver, ship_times) = match &setup.maneuver {
+        Maneuver::Spiral(s) => {
+            let steps = s.first_pass_deg().len() + s.second_pass_deg().len() - 1;
+            (
+                "a direct spiral",
+                steps as f64 * steady::MIN_HOLD_SHIP_TIMES,
+            )
+        }
+        Maneuver::Pullout(p) => (
+            "a pull-out",
+            p.orders_rad().len() as f64 * steady::MIN_HOLD_SHIP_TIMES,
+        ),
+        Maneuver::ReverseSpiral(_) => (
+            "a reverse spiral",
+            reverse_spiral::POINTS as f64
+                * (reverse_spiral::SETTLE_SHIP_TIMES + reverse_spiral::AVERAGE_SHIP_TIMES),
+        ),
+        _ => return Ok(()),
+    };
+    let needed_s = ship_times * steadiness.ship_time_s;
+    if needed_s <= MAX_RUN_DURATION_S {
+        return Ok(());
+    }
+    let min_speed_m_s = ship_times * ship.hull.length_m / MAX_RUN_DURATION_S;
+    Err(Stopped::TooSlow {
+        maneuver,
+        speed_kn: crate::units::m_s_to_knots(setup.approach_speed_m_s),
+        needed_s,
+        ship_times,
+        // Rounded up, so that the speed named is enough.
+        min_speed_kn: (crate::units::m_s_to_knots(min_speed_m_s) * 100.0).ceil() / 100.0,
     })
 }

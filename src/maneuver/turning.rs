@@ -1,5 +1,6 @@
 //! The turning circle (Table 5): helm ordered at t = 0 and held until the turn is steady.
 
+use super::{ManeuverError, Stopped};
 use crate::simulation::history::{Component, Sample};
 use crate::simulation::{SimulationError, Simulator};
 use std::f64::consts::PI;
@@ -26,18 +27,48 @@ pub fn is_steady(sample: &Sample) -> bool {
         && relative(sample.value_rate(Component::R), s.r_rad_s)
 }
 
+/// The opening of the turning maneuvers: the helm put over at t = 0 and, for a run of
+/// fixed duration, held to its end. Returns whether the run is over.
+pub fn put_helm_over(
+    simulator: &mut Simulator<'_>,
+    rudder_angle_rad: f64,
+    duration_s: Option<f64>,
+) -> Result<bool, SimulationError> {
+    simulator.order_helm(rudder_angle_rad);
+    match duration_s {
+        Some(duration) => simulator.advance(duration, None).map(|_| true),
+        None => Ok(false),
+    }
+}
+
+/// Helm over and held past a full circle (Table 5's max transfer), then on to the
+/// steady turn. A ship that loses its headway first ends the run: a turning circle is
+/// measured on a ship under way.
 pub fn run(
     simulator: &mut Simulator<'_>,
     turning: &Turning,
     duration_s: Option<f64>,
-) -> Result<(), SimulationError> {
-    simulator.order_helm(turning.rudder_angle_rad);
-    if let Some(duration) = duration_s {
-        simulator.advance(duration, None)?;
+) -> Result<(), ManeuverError> {
+    if put_helm_over(simulator, turning.rudder_angle_rad, duration_s)? {
         return Ok(());
     }
-    // Past a full circle (Table 5's max transfer), then on to the steady turn.
-    let mut steady = |sample: &Sample| sample.state.psi_rad.abs() >= 2.0 * PI && is_steady(sample);
-    simulator.advance_until(MAX_DURATION_S, &mut steady)?;
+    let mut stopped = false;
+    let mut done = |sample: &Sample| {
+        stopped = sample.state.u_m_s <= 0.0;
+        stopped || (sample.state.psi_rad.abs() >= 2.0 * PI && is_steady(sample))
+    };
+    simulator.advance_until(MAX_DURATION_S, &mut done)?;
+    if stopped {
+        return Err(Stopped::NoWay {
+            time_s: simulator.time_s(),
+            maneuver: "turning circle",
+            propeller: if simulator.state().shaft_rate_rps >= 0.0 {
+                "ahead"
+            } else {
+                "astern"
+            },
+        }
+        .into());
+    }
     Ok(())
 }

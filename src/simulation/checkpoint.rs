@@ -22,6 +22,7 @@ pub struct Checkpoint {
     next_step_s: f64,
     step_control: StepControl,
     track_m: f64,
+    steps: u64,
 }
 
 impl Checkpoint {
@@ -52,6 +53,7 @@ impl<'a> Simulator<'a> {
             next_step_s: self.next_step_s,
             step_control: self.step_control,
             track_m: self.track_m,
+            steps: self.steps,
         }
     }
 
@@ -82,6 +84,7 @@ impl<'a> Simulator<'a> {
             next_step_s: c.next_step_s,
             step_control: c.step_control,
             track_m: c.track_m,
+            steps: c.steps,
             history: super::history::History::default(),
         };
         simulator.record();

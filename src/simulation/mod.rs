@@ -2,6 +2,7 @@
 //! classical fourth-order Runge-Kutta with a fixed step as the reference; steps that end
 //! on every control breakpoint, and events located between steps.
 
+pub mod budget;
 pub mod checkpoint;
 pub mod controls;
 pub mod dormand_prince;
@@ -15,6 +16,7 @@ use thiserror::Error;
 use crate::model::motion::{self, Derivative, STATE_LEN, ShipState};
 use crate::model::ship::{Scale, Ship};
 use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+use budget::BudgetCause;
 use controls::{ControlSchedule, EngineSetting, Ramp};
 use dormand_prince::pair::StepControl;
 use events::EventFn;
@@ -89,6 +91,56 @@ pub enum SimulationError {
         n_rpm: f64,
         speed_kn: f64,
     },
+    /// The run used up its budget of work ([`budget`]): stopped in bounded time and
+    /// memory instead of running until memory runs out.
+    #[error(
+        "the run was stopped at t = {time_s:.2} s: {}; u = {u:.4} m/s, r = {r_deg_s:.4} deg/s, n = {n_rpm:.2} RPM",
+        budget_reason(*cause, *time_s, *steps, *rows, *fixed_step_s)
+    )]
+    Budget {
+        cause: BudgetCause,
+        time_s: f64,
+        /// Accepted steps and history rows when it stopped.
+        steps: u64,
+        rows: usize,
+        u: f64,
+        r_deg_s: f64,
+        n_rpm: f64,
+        /// The fixed step, for the allowance; None for the adaptive integrator.
+        fixed_step_s: Option<f64>,
+    },
+}
+
+/// Why a run's budget ran out, in words with its limit.
+fn budget_reason(
+    cause: BudgetCause,
+    time_s: f64,
+    steps: u64,
+    rows: usize,
+    fixed_step_s: Option<f64>,
+) -> String {
+    match cause {
+        BudgetCause::Steps => format!(
+            "its steps collapsed, {steps} steps where a run of {time_s:.0} s may take {} ({} plus {} per simulated second)",
+            budget::step_allowance(time_s, fixed_step_s),
+            budget::BASE_STEPS,
+            budget::steps_per_s(fixed_step_s)
+        ),
+        BudgetCause::Rows => format!(
+            "its history reached {rows} rows ({:.0} MB), the most a run may record",
+            budget::rows_mb(rows)
+        ),
+    }
+}
+
+impl SimulationError {
+    /// The part of the budget a stopped run used up; None for a diverged run.
+    pub fn budget_cause(&self) -> Option<BudgetCause> {
+        match self {
+            SimulationError::Budget { cause, .. } => Some(*cause),
+            SimulationError::Diverged { .. } => None,
+        }
+    }
 }
 
 /// Why [`Simulator::advance`] returned.
@@ -123,6 +175,8 @@ pub struct Simulator<'a> {
     next_step_s: f64,
     step_control: StepControl,
     track_m: f64,
+    /// Accepted steps since t = 0 (carried over by a checkpoint), for the budget.
+    steps: u64,
     history: History,
 }
 
@@ -160,6 +214,7 @@ impl<'a> Simulator<'a> {
             next_step_s: INITIAL_STEP_S,
             step_control: StepControl::default(),
             track_m: 0.0,
+            steps: 0,
             history: History::default(),
         };
         simulator.record();
@@ -180,6 +235,11 @@ impl<'a> Simulator<'a> {
 
     pub fn into_history(self) -> History {
         self.history
+    }
+
+    /// Accepted integration steps since t = 0.
+    pub fn steps(&self) -> u64 {
+        self.steps
     }
 
     /// Orders the helm now (positive to port).
@@ -272,6 +332,29 @@ impl<'a> Simulator<'a> {
         }
     }
 
+    /// Stops the run if it has used up its budget of work ([`budget::exceeded`]).
+    fn check_budget(&self) -> Result<(), SimulationError> {
+        let fixed_step_s = match self.integrator {
+            Integrator::Rk4 { step_s } => Some(step_s),
+            Integrator::DormandPrince { .. } => None,
+        };
+        let rows = self.history.samples.len();
+        let Some(cause) = budget::exceeded(self.time_s, self.steps, rows, fixed_step_s) else {
+            return Ok(());
+        };
+        let s = &self.state;
+        Err(SimulationError::Budget {
+            cause,
+            time_s: self.time_s,
+            steps: self.steps,
+            rows,
+            u: s.u_m_s,
+            r_deg_s: rad_to_deg(s.r_rad_s),
+            n_rpm: rps_to_rpm(s.shaft_rate_rps),
+            fixed_step_s,
+        })
+    }
+
     fn diverged(&self) -> SimulationError {
         let s = &self.state;
         SimulationError::Diverged {
@@ -312,6 +395,7 @@ impl<'a> Simulator<'a> {
         mut done: Option<&mut dyn FnMut(&Sample) -> bool>,
     ) -> Result<Stop, SimulationError> {
         while self.time_s < end_time_s {
+            self.check_budget()?;
             let breakpoint = self.controls.next_breakpoint_after(self.time_s);
             let limit = breakpoint.min(end_time_s);
             let hit_event = match self.integrator {
@@ -320,6 +404,7 @@ impl<'a> Simulator<'a> {
                     self.dormand_prince_step(tolerance, limit, breakpoint, event.as_deref_mut())?
                 }
             };
+            self.steps += 1;
             if hit_event {
                 return Ok(Stop::Event);
             }
