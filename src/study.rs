@@ -13,7 +13,7 @@ use thiserror::Error;
 
 use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
 use crate::condition::Condition;
-use crate::maneuver::{Maneuver, ManeuverError, ManeuverRun, RunSetup, simulate};
+use crate::maneuver::{FailureCause, Maneuver, ManeuverError, ManeuverRun, RunSetup, simulate};
 use crate::model::ship::Ship;
 use crate::trials::{Criterion, Trial, TrialsError, Verdict, run_trial_set};
 
@@ -39,6 +39,17 @@ pub enum SubjectError {
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
     Trials(#[from] TrialsError),
+}
+
+impl SubjectError {
+    /// Why the run failed, by kind, for a study's count of its failed runs.
+    pub fn cause(&self) -> FailureCause {
+        match self {
+            SubjectError::Maneuver(e)
+            | SubjectError::Trials(TrialsError::Run { source: e, .. }) => e.cause(),
+            SubjectError::Trials(TrialsError::NoSpeed) => FailureCause::Invalid,
+        }
+    }
 }
 
 /// One run of a subject on one ship.

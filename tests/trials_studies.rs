@@ -20,7 +20,7 @@ use quadrant::monte_carlo::{Distribution, MonteCarlo, MonteCarloSetup, monte_car
 use quadrant::sensitivity::{SweepSetup, elasticity, run_sweep};
 use quadrant::ship::file::ShipFile;
 use quadrant::study::StudySubject;
-use quadrant::trials::{Criterion, TrialsReport, run_trials};
+use quadrant::trials::{Criterion, Trial, TrialsReport, run_trials};
 
 fn trials_of(file: &ShipFile) -> TrialsReport {
     let ship = Ship::from_file(file);
@@ -168,9 +168,17 @@ fn direct_passes(study: &MonteCarlo, criterion: Criterion) -> usize {
                 c.set(&mut drawn, *v);
             }
             let ship = Ship::from_file(&drawn);
-            let direct = run_trials(&ship, Condition::Csrs, ship.approach_speed_m_s);
-            assert_eq!(direct.is_ok(), sample.outcome.is_ok());
-            direct.is_ok_and(|report| report.verdict(criterion).unwrap().pass)
+            // The study runs the criteria's trials; a ship that fails one of them fails.
+            let direct = run_trials(&ship, Condition::Csrs, ship.approach_speed_m_s)
+                .ok()
+                .filter(|report| {
+                    report
+                        .failures
+                        .iter()
+                        .all(|(trial, _)| !Trial::CRITERIA.contains(trial))
+                });
+            assert_eq!(direct.is_some(), sample.outcome.is_ok());
+            direct.is_some_and(|report| report.verdict(criterion).unwrap().pass)
         })
         .count()
 }
@@ -178,12 +186,14 @@ fn direct_passes(study: &MonteCarlo, criterion: Criterion) -> usize {
 #[test]
 fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
     // Sigma 6 % of every coefficient: the tactical diameter, 0.889 L inside its limit,
-    // fails in some samples (found with `quadrant montecarlo --trials`); 3 of the 40
-    // drawn ships have no self-propulsion point and are not judged.
+    // fails in some samples (found with `quadrant montecarlo --trials`). 4 of the 40
+    // drawn ships fail and are not judged: one has no self-propulsion point, two stop
+    // making way in the turning circle, and one crash stop's steps collapse (stopped
+    // by the simulation's budget, tests/budget.rs).
     let samples = 40;
-    let study = trials_study(samples, 6.0, 11);
+    let study = trials_study(samples, 6.0, 17);
     let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
-    assert_eq!(failed, 3);
+    assert_eq!(failed, 4);
     let rates = study.pass_rates();
     let rate = rates
         .iter()
@@ -194,7 +204,7 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
         rate.passed,
         direct_passes(&study, Criterion::TacticalDiameter)
     );
-    assert_eq!((rate.passed, rate.judged), (34, 37));
+    assert_eq!((rate.passed, rate.judged), (33, 36));
     let p = rate.probability().unwrap();
     assert!(p > 0.0 && p < 1.0, "P(pass) {p}");
     // Each sample's pass is its margin's sign.

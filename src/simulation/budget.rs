@@ -95,8 +95,8 @@ mod tests {
         assert_eq!(step_allowance(1000.0, None), 30_000);
         assert_eq!(step_allowance(1000.0, Some(0.05)), 50_000);
         assert_eq!(MAX_HISTORY_ROWS, 250_000);
-        assert_eq!(exceeded(10.0, 20_001, 10, None), Some(BudgetCause::Steps));
-        assert_eq!(exceeded(10.0, 20_000, 10, None), None);
+        assert_eq!(exceeded(10.0, 20_101, 10, None), Some(BudgetCause::Steps));
+        assert_eq!(exceeded(10.0, 20_100, 10, None), None);
         assert_eq!(
             exceeded(10.0, 1, MAX_HISTORY_ROWS, None),
             Some(BudgetCause::Rows)
