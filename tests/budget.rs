@@ -276,7 +276,6 @@ fn the_standard_trials_stay_far_inside_the_budget() {
             let rows = run.history.samples.len();
             let end = run.history.samples.last().unwrap().time_s;
             let allowance = step_allowance(end, None);
-            eprintln!("{name} {trial:?}: {rows} rows in {end:.0} s, allowance {allowance}");
             assert!(
                 rows as u64 <= allowance / 4,
                 "{name} {trial:?}: {rows} rows in {end} s"

@@ -42,7 +42,8 @@ pub fn put_helm_over(
 }
 
 /// Helm over and held past a full circle (Table 5's max transfer), then on to the
-/// steady turn. A ship that loses its headway first ends the run: a turning circle is
+/// steady turn. A ship that loses its headway on the way ends the run with
+/// [`Stopped::NoWay`], at the step where u reaches 0: a turning circle is
 /// measured on a ship under way.
 pub fn run(
     simulator: &mut Simulator<'_>,

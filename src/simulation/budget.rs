@@ -7,8 +7,7 @@
 //! The allowance of accepted steps at time t is [`BASE_STEPS`] + t times
 //! [`STEPS_PER_S`] (plus 1 / h for a fixed step h): beyond the first transients, an
 //! adaptive step may not average below 0.1 s. The standard trials of the bundled ships
-//! use under a quarter of it (tests/budget.rs); the tanker's 25 deg spiral, the
-//! longest, records 29 147 rows over 97 017 s.
+//! use under a quarter of it (tests/budget.rs).
 
 use super::MAX_SAMPLE_INTERVAL_S;
 use super::history::Sample;
