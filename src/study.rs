@@ -11,10 +11,14 @@
 
 use thiserror::Error;
 
-use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
+use crate::characteristics::{
+    Characteristic, Characteristics, Incomplete, characteristics_of, completion,
+};
 use crate::condition::Condition;
 use crate::maneuver::{Maneuver, ManeuverError, ManeuverRun, RunSetup, simulate};
 use crate::model::ship::Ship;
+use crate::self_propulsion::SelfPropulsionError;
+use crate::simulation::SimulationError;
 use crate::trials::{Criterion, Trial, TrialsError, Verdict, run_trial_set};
 
 /// The thing a study runs on each ship.
@@ -39,6 +43,44 @@ pub enum SubjectError {
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
     Trials(#[from] TrialsError),
+    /// The maneuver ran but did not complete its definition
+    /// ([`crate::characteristics::completion`]): its characteristics are no values.
+    #[error(transparent)]
+    Incomplete(#[from] Incomplete),
+}
+
+impl SubjectError {
+    /// The cause in a few words, the same for every run that fails the same way
+    /// whatever its numbers: a study counts its failed runs by it.
+    pub fn cause(&self) -> String {
+        match self {
+            SubjectError::Maneuver(e) => maneuver_cause(e).to_owned(),
+            SubjectError::Trials(TrialsError::NoSpeed) => "no test speed".to_owned(),
+            SubjectError::Trials(TrialsError::Run { trial, source }) => {
+                format!("the {trial}: {}", maneuver_cause(source))
+            }
+            SubjectError::Incomplete(incomplete) => incomplete.cause(),
+        }
+    }
+}
+
+/// A maneuver's failure in a few words, by its variant.
+#[allow(
+    unreachable_patterns,
+    reason = "a variant added to ManeuverError gets the last arm until it has its own"
+)]
+fn maneuver_cause(error: &ManeuverError) -> &'static str {
+    match error {
+        ManeuverError::SelfPropulsion(SelfPropulsionError::NoRate { .. }) => {
+            "no propeller rate balances the resistance"
+        }
+        ManeuverError::SelfPropulsion(SelfPropulsionError::NoSteam { .. }) => {
+            "the turbine cannot deliver the propeller torque"
+        }
+        ManeuverError::Simulation(SimulationError::Diverged { .. }) => "the simulation diverged",
+        ManeuverError::Invalid(_) => "the maneuver is invalid",
+        _ => "the simulator stopped the run",
+    }
 }
 
 /// One run of a subject on one ship.
@@ -105,6 +147,7 @@ impl StudySubject {
             StudySubject::Maneuver(maneuver) => {
                 let setup = RunSetup::new(ship, condition, maneuver.clone());
                 let run = simulate(ship, &setup)?;
+                completion(&run)?;
                 let values = Characteristics::of(&run);
                 Ok(SubjectRun {
                     values: offered

@@ -113,11 +113,7 @@ fn a_wider_spread_gives_a_wider_band_and_spread_of_the_tactical_diameter() {
     let ranking = runs.ranking(Characteristic::TacticalDiameter).unwrap();
     let top = &ranking.rows[0];
     let elasticity = top.elasticity(ranking.base, ranking.percent).unwrap();
-    let coefficient = wide
-        .coefficients
-        .iter()
-        .position(|c| c.key == top.key)
-        .unwrap();
+    let coefficient = wide.factor_of(&top.key).unwrap();
     let diameter = wide
         .characteristics
         .iter()
@@ -262,4 +258,266 @@ fn cancel_stops_a_study_between_samples() {
         (10..=10 + 2 * threads).contains(&done),
         "{done} runs with {threads} threads"
     );
+}
+
+/// The tanker with 13 % of its rudder area: its 20/20 zigzag checks the first swing
+/// at 140 deg (an overshoot of 120 deg); with 12 % only after turning through 218 deg.
+fn weak_rudder_tanker() -> quadrant::ship::file::ShipFile {
+    let mut file = common::tanker_file();
+    file.rudder.A_R_m2 *= 0.13;
+    file
+}
+
+#[test]
+fn a_sample_that_goes_into_a_loop_is_counted_by_cause_and_left_out_of_the_percentiles() {
+    use quadrant::coefficients::Group;
+    let file = weak_rudder_tanker();
+    let setup = MonteCarloSetup {
+        condition: Condition::Csrs,
+        subject: Maneuver::parse("zigzag:20/20").unwrap().into(),
+        samples: 16,
+        spread_percent: 10.0,
+        distribution: Distribution::Normal,
+        groups: vec![Group::RudderInteraction],
+        seed: 2,
+    };
+    let s = monte_carlo(&file, &setup, &|_, _| {}, &AtomicBool::new(false)).unwrap();
+    let failures = s.failures();
+    let loops = failures
+        .iter()
+        .find(|f| f.cause == "went into a loop: the helm could not check the swing")
+        .unwrap_or_else(|| panic!("no loop among {failures:?}"));
+    let completed = s.completed();
+    assert!(
+        loops.count >= 1 && completed >= 4,
+        "{failures:?}, {completed} completed"
+    );
+    assert_eq!(
+        loops.sentence(16),
+        format!(
+            "{} of 16: went into a loop: the helm could not check the swing",
+            loops.count
+        )
+    );
+    assert_eq!(s.probability_of(loops), loops.count as f64 / 16.0);
+    // Every loop sample had a smaller rudder (its lift table or its area drawn low).
+    let overshoot = s
+        .characteristics
+        .iter()
+        .position(|c| *c == Characteristic::FirstOvershoot)
+        .unwrap();
+    let spread = s.spreads()[overshoot].unwrap();
+    assert_eq!(spread.count, completed);
+    // The percentiles are those of the completed samples alone: each below the 160 deg
+    // at which a 20/20 zigzag's ship has turned round.
+    let mut values: Vec<f64> = s
+        .samples
+        .iter()
+        .filter_map(|sample| sample.outcome.as_ref().ok()?.characteristics[overshoot])
+        .collect();
+    values.sort_by(f64::total_cmp);
+    assert!(values.iter().all(|v| *v < 160.0), "{values:?}");
+    assert_eq!(
+        spread.p95,
+        quadrant::monte_carlo::statistics::percentile(&values, 95.0).unwrap()
+    );
+    assert_eq!(
+        spread.p50,
+        quadrant::monte_carlo::statistics::percentile(&values, 50.0).unwrap()
+    );
+    // The same sample, run alone, loops: a failure of the maneuver, not of the sampling.
+    let looped = s
+        .samples
+        .iter()
+        .position(|sample| {
+            sample.outcome.as_ref().err().map(|e| e.cause())
+                == Some("went into a loop: the helm could not check the swing")
+        })
+        .unwrap();
+    let mut drawn = file.clone();
+    let catalogue = quadrant::coefficients::catalogue(&file);
+    for (d, v) in s.coefficients.iter().zip(&s.samples[looped].values) {
+        quadrant::coefficients::find(&catalogue, &d.key)
+            .unwrap()
+            .set(&mut drawn, *v);
+    }
+    let ship = quadrant::model::ship::Ship::from_file(&drawn);
+    let run = quadrant::maneuver::simulate(
+        &ship,
+        &quadrant::maneuver::RunSetup::new(
+            &ship,
+            Condition::Csrs,
+            setup.subject.maneuver().unwrap().clone(),
+        ),
+    )
+    .unwrap();
+    assert_eq!(
+        quadrant::characteristics::completion(&run),
+        Err(quadrant::characteristics::Incomplete::Loop { swing: 1 })
+    );
+}
+
+#[test]
+fn the_cli_reports_loops_by_cause_in_the_table_json_and_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let ship = dir.path().join("weak_rudder.toml");
+    quadrant::ship::io::save_ship_file(&weak_rudder_tanker(), &ship).unwrap();
+    let csv = dir.path().join("samples.csv");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "montecarlo",
+            "--ship",
+            ship.to_str().unwrap(),
+            "--condition",
+            "csrs",
+            "--maneuver",
+            "zigzag:20/20",
+            "--samples",
+            "16",
+            "--spread",
+            "10",
+            "--groups",
+            "rudder",
+            "--seed",
+            "2",
+        ];
+        args.extend(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_quadrant"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let table = run(&["--csv", csv.to_str().unwrap()]);
+    let json: serde_json::Value = serde_json::from_str(&run(&["--json"])).unwrap();
+    let loops = json["failures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["cause"] == "went into a loop: the helm could not check the swing")
+        .unwrap();
+    let count = loops["count"].as_u64().unwrap() as usize;
+    let completed = json["completed"].as_u64().unwrap() as usize;
+    assert_eq!(json["failed"].as_u64().unwrap() as usize, 16 - completed);
+    assert!(
+        table.contains(&format!(
+            "{count} of 16: went into a loop: the helm could not check the swing (P {:.3})",
+            count as f64 / 16.0
+        )),
+        "{table}"
+    );
+    assert!(
+        table.contains(&format!("{completed} of 16 completed")),
+        "{table}"
+    );
+    // The characteristic's count is of the completed samples.
+    let alpha = json["characteristics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["key"] == "alpha_01_deg")
+        .unwrap();
+    assert_eq!(alpha["reached"].as_u64().unwrap() as usize, completed);
+    let mut reader = csv::Reader::from_path(&csv).unwrap();
+    let header: Vec<String> = reader.headers().unwrap().iter().map(String::from).collect();
+    assert_eq!(&header[..3], ["sample", "redraws", "status"]);
+    let statuses: Vec<String> = reader
+        .records()
+        .map(|r| r.unwrap()[2].to_string())
+        .collect();
+    assert_eq!(
+        statuses.iter().filter(|s| *s == "completed").count(),
+        completed
+    );
+    assert_eq!(
+        statuses
+            .iter()
+            .filter(|s| *s == "went into a loop: the helm could not check the swing")
+            .count(),
+        count
+    );
+}
+
+#[test]
+fn the_thrust_curve_moves_by_the_spread_and_no_sample_fails_for_the_turbine() {
+    use quadrant::coefficients::{Curve, catalogue, find};
+    use quadrant::model::Velocity;
+    use quadrant::model::forces::{ForceInputs, evaluate};
+    use quadrant::model::ship::Ship;
+    let file = common::tanker_file();
+    let spread_percent = 5.0;
+    let s = study("zigzag:20/20", 60, spread_percent, 1);
+    // No drawn ship lacks a self-propulsion point for its turbine.
+    let failures = s.failures();
+    assert!(
+        failures.iter().all(|f| !f.cause.contains("turbine")),
+        "{failures:?}"
+    );
+    // The thrust and torque at the file values' self-propulsion point of each drawn
+    // curve (the other coefficients at their file values), against the file's.
+    let nominal_ship = Ship::from_file(&file);
+    let spp = quadrant::self_propulsion::self_propulsion_point(
+        &nominal_ship,
+        Condition::Csrs,
+        nominal_ship.approach_speed_m_s,
+    )
+    .unwrap();
+    let at_spp = |ship: &Ship| {
+        let inputs = ForceInputs {
+            velocity: Velocity {
+                u_m_s: spp.speed_m_s,
+                v_m_s: 0.0,
+                r_rad_s: 0.0,
+            },
+            shaft_rate_rps: spp.shaft_rate_rps,
+            rudder_angle_rad: 0.0,
+        };
+        let state = evaluate(ship, Condition::Csrs.scale(), &inputs).propeller_state;
+        (state.thrust_n, state.torque_n_m)
+    };
+    let (thrust_0, torque_0) = at_spp(&nominal_ship);
+    let list = catalogue(&file);
+    let three_sigma = 3.0 * spread_percent / 100.0;
+    for sample in &s.samples {
+        let mut drawn = file.clone();
+        for (d, v) in s.coefficients.iter().zip(&sample.values) {
+            let c = find(&list, &d.key).unwrap();
+            if matches!(c.curve(), Some(Curve::Thrust | Curve::Torque)) {
+                c.set(&mut drawn, *v);
+            }
+        }
+        let (thrust, torque) = at_spp(&Ship::from_file(&drawn));
+        let (dt, dq) = (thrust / thrust_0 - 1.0, torque / torque_0 - 1.0);
+        assert!(dt.abs() <= three_sigma, "thrust {:+.1} %", 100.0 * dt);
+        assert!(dq.abs() <= three_sigma, "torque {:+.1} %", 100.0 * dq);
+        // Exactly the curve's drawn factor.
+        let factor = sample.factors[s.factor_of("propeller.CT.const").unwrap()];
+        assert!((thrust / thrust_0 - factor).abs() < 1e-9, "{factor}");
+    }
+    // The same sigma on each term alone, as the study drew them before: the terms
+    // nearly cancel at the self-propulsion point, and the thrust moves far beyond 3
+    // sigma for some draws.
+    use rand::SeedableRng;
+    use rand_distr::Distribution as _;
+    let mut rng = rand::rngs::ChaCha8Rng::seed_from_u64(1);
+    let normal = rand_distr::Normal::new(1.0, spread_percent / 100.0).unwrap();
+    let terms: Vec<_> = list
+        .iter()
+        .filter(|c| c.curve() == Some(Curve::Thrust))
+        .collect();
+    let worst = (0..60)
+        .map(|_| {
+            let mut drawn = file.clone();
+            for c in &terms {
+                c.set(&mut drawn, c.get(&file) * normal.sample(&mut rng));
+            }
+            (at_spp(&Ship::from_file(&drawn)).0 / thrust_0 - 1.0).abs()
+        })
+        .fold(0.0, f64::max);
+    assert!(worst > three_sigma, "{worst}");
 }

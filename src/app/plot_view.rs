@@ -19,8 +19,14 @@ struct Ranges {
     y: [f64; 2],
 }
 
+/// A view's own hover text for the data point under the pointer in panel `index`
+/// (a heat map's cell, say); None falls back to the axes' readout.
+pub type HoverText = Box<dyn Fn(usize, [f64; 2]) -> Option<String>>;
+
 #[derive(Default)]
 pub struct PlotView {
+    /// Replaces the readout of the data under the pointer where it gives a text.
+    pub hover: Option<HoverText>,
     texture: Option<PlotTexture>,
     overrides: HashMap<usize, Ranges>,
     placed: Option<Layout>,
@@ -179,7 +185,11 @@ impl PlotView {
             && let Some((index, layout)) = self.panel_at(to_px(pointer))
             && let Some(panel) = figures.iter().flat_map(|f| &f.panels).nth(index)
         {
-            let text = readout_text(panel, &layout, to_px(pointer), scale);
+            let own = self
+                .hover
+                .as_ref()
+                .and_then(|hover| hover(index, layout.to_data(to_px(pointer))));
+            let text = own.unwrap_or_else(|| readout_text(panel, &layout, to_px(pointer), scale));
             egui::Area::new(response.id.with("readout"))
                 .order(egui::Order::Tooltip)
                 .fixed_pos(pointer + egui::vec2(14.0, 10.0))

@@ -262,7 +262,7 @@ impl QuadrantApp {
     /// Blocks until a running sensitivity sweep has finished (for tests and
     /// screenshots).
     pub fn wait_for_sweep(&mut self) {
-        self.views.sensitivity.wait(&self.session);
+        self.views.sensitivity.wait();
     }
 
     fn side_panel(&mut self, ui: &mut egui::Ui) {
@@ -352,7 +352,7 @@ impl eframe::App for QuadrantApp {
         let started = Instant::now();
         self.status_bar.frame_started(started);
         self.session.poll();
-        self.views.sensitivity.poll(&self.session);
+        self.views.sensitivity.poll();
         self.views.monte_carlo.poll();
         if let Some(message) = self.export_menu.poll() {
             self.message = Some(message);

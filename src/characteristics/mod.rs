@@ -5,6 +5,7 @@
 //! [`catalogue`].
 
 pub mod catalogue;
+pub mod completion;
 pub mod crashback;
 pub mod initial_turning;
 pub mod pullout;
@@ -16,6 +17,7 @@ pub mod zigzag;
 use crate::maneuver::{Maneuver, ManeuverRun};
 
 pub use catalogue::Characteristic;
+pub use completion::{Incomplete, completion};
 
 /// A characteristic's value in the paper's units (its [`Characteristic::unit`]); None
 /// where the run does not reach it.

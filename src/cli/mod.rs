@@ -12,6 +12,7 @@ mod run;
 mod sensitivity;
 mod sensitivity_output;
 mod spp;
+mod study_args;
 mod trials;
 mod validate;
 

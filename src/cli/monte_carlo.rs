@@ -1,15 +1,16 @@
-//! `quadrant montecarlo`: every coefficient of the chosen groups drawn around its file
-//! value, each draw simulated, and the spread of every characteristic (mean, 5, 50 and
-//! 95 %), the rank correlation of each coefficient with each characteristic, the
-//! samples as CSV, and the tracks' envelope with histograms as a figure. With
-//! `--trials` each sample runs the MSC.137 set, the characteristics are the criteria's
-//! margins, and the probability of passing each criterion is reported. The same seed
-//! gives byte-identical output.
+//! `quadrant montecarlo`: the coefficients of the chosen groups drawn around their
+//! file values (a curve's terms by one factor, docs/studies.md), each draw simulated,
+//! and the spread of every characteristic over the completed samples (50, 5 and 95 %,
+//! then the mean), the samples that are no values counted by cause, the rank
+//! correlation of each drawn factor with each characteristic, the samples as CSV, and
+//! the tracks' envelope with histograms as a figure. With `--trials` each sample runs
+//! the MSC.137 set, the characteristics are the criteria's margins, and the
+//! probability of passing each criterion is reported. The same seed gives
+//! byte-identical output.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 
-use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
+use super::study_args::{CANCEL, StudyArgs};
 use quadrant::atomic_write::write_atomically;
 use quadrant::characteristics::Characteristic;
 use quadrant::coefficients::Group;
@@ -19,22 +20,9 @@ use quadrant::monte_carlo::{
 };
 
 #[derive(Debug, clap::Args)]
-#[command(group(clap::ArgGroup::new("subject").required(true).args(["maneuver", "trials"])))]
 pub struct MonteCarloArgs {
     #[command(flatten)]
-    ship: ShipArgs,
-    /// Simulation condition: cprm, cprs or csrs.
-    #[arg(long, value_parser = parse_condition)]
-    condition: quadrant::condition::Condition,
-    /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees).
-    #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
-    maneuver: Option<ManeuverArg>,
-    /// Run the MSC.137 trials on each sample instead of a maneuver (the set of
-    /// `quadrant trials` without spiral and pull-out, at the approach speed): the
-    /// probability of passing each criterion, and the criteria's margins as the
-    /// characteristics.
-    #[arg(long)]
-    trials: bool,
+    study: StudyArgs,
     /// Number of drawn ships.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
     samples: u32,
@@ -112,19 +100,13 @@ fn parse_groups(text: &str) -> Result<Groups, String> {
         .map(Groups)
 }
 
-static CANCEL: AtomicBool = AtomicBool::new(false);
-
 pub fn run(args: MonteCarloArgs) -> Result<String, String> {
-    if !cfg!(feature = "plot") && (args.png.is_some() || args.svg.is_some()) {
-        return Err(
-            "this build has no plot engine: --png and --svg need the `plot` feature".into(),
-        );
-    }
-    let file = args.ship.load_file()?;
-    let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
+    let start = args
+        .study
+        .start("montecarlo", args.png.is_some() || args.svg.is_some())?;
     let setup = MonteCarloSetup {
-        condition: args.condition,
-        subject,
+        condition: args.study.condition,
+        subject: start.subject.clone(),
         samples: args.samples as usize,
         spread_percent: args.spread,
         distribution: args.distribution,
@@ -146,24 +128,13 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
             })
             .collect::<Result<_, _>>()?
     };
-    ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
-        .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
-    let bar = super::progress_bar("montecarlo");
-    let study = monte_carlo(
-        &file,
-        &setup,
-        &|_, total| {
-            bar.set_length(total as u64);
-            bar.inc(1);
-        },
-        &CANCEL,
-    );
-    bar.finish_and_clear();
-    let study = study.map_err(|e| match e {
-        MonteCarloError::Cancelled => "interrupted: the study stopped at Ctrl-C".to_string(),
-        other => format!("{spec}: {other}"),
+    let study = monte_carlo(&start.file, &setup, &start.progress(), &CANCEL);
+    start.bar.finish_and_clear();
+    let study = study.map_err(|e| {
+        let cancelled = e == MonteCarloError::Cancelled;
+        start.failed("study", cancelled, e.to_string())
     })?;
-    let context = format!("{}, {}, {spec}", file.name, args.condition);
+    let context = &start.context;
     if let Some(path) = &args.csv {
         let bytes = samples_csv(&study)?;
         write_atomically(path, &bytes)
@@ -171,7 +142,7 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     }
     #[cfg(feature = "plot")]
     if args.png.is_some() || args.svg.is_some() {
-        let figure = quadrant::plot::figures::monte_carlo::figure(&study, &histograms, &context);
+        let figure = quadrant::plot::figures::monte_carlo::figure(&study, &histograms, context);
         quadrant::plot::export::write_figures(
             &[figure],
             args.size,
@@ -185,7 +156,7 @@ pub fn run(args: MonteCarloArgs) -> Result<String, String> {
     if args.json {
         super::to_json(&json(&study))
     } else {
-        Ok(table(&study, &context))
+        Ok(table(&study, context))
     }
 }
 
@@ -193,11 +164,12 @@ fn cell(value: Option<f64>) -> String {
     value.map_or(String::new(), |v| v.to_string())
 }
 
-/// One row per sample: its index, redraws, drawn values, characteristics and error.
+/// One row per sample: its index, redraws, status ("completed", or the cause of a
+/// sample that is no value), drawn values, characteristics and error.
 fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
     let format_error = |e: csv::Error| format!("cannot format the CSV: {e}");
     let mut writer = csv::Writer::from_writer(Vec::new());
-    let mut header = vec!["sample".to_string(), "redraws".to_string()];
+    let mut header = vec!["sample".to_string(), "redraws".into(), "status".into()];
     header.extend(study.coefficients.iter().map(|c| c.key.clone()));
     header.extend(study.characteristics.iter().map(|c| c.key().to_string()));
     for criterion in &study.criteria {
@@ -207,7 +179,11 @@ fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
     header.push("error".into());
     writer.write_record(&header).map_err(format_error)?;
     for (index, sample) in study.samples.iter().enumerate() {
-        let mut row = vec![index.to_string(), sample.redraws.to_string()];
+        let status = match &sample.outcome {
+            Ok(_) => "completed".to_string(),
+            Err(e) => e.cause().to_string(),
+        };
+        let mut row = vec![index.to_string(), sample.redraws.to_string(), status];
         row.extend(sample.values.iter().map(f64::to_string));
         match &sample.outcome {
             Ok(outcome) => {
@@ -239,18 +215,39 @@ fn samples_csv(study: &MonteCarlo) -> Result<Vec<u8>, String> {
 /// The strongest rank correlations of each characteristic, at most this many.
 const STRONGEST: usize = 5;
 
-fn table(study: &MonteCarlo, context: &str) -> String {
+/// The study's first lines: what was drawn, how many samples completed, and the
+/// others by cause, each with its probability.
+fn head(study: &MonteCarlo, context: &str) -> String {
     let setup = &study.setup;
-    let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
+    let samples = study.samples.len();
+    let completed = study.completed();
+    let share = |count: usize| count as f64 / samples.max(1) as f64;
     let mut out = format!(
-        "{context}: {} samples of {} coefficients ({:?}, {} %, seed {}); {} redraws rejected by validation; {failed} samples failed\n",
-        study.samples.len(),
+        "{context}: {samples} samples of {} coefficients in {} factors ({}, {} %, seed {}); {} redraws rejected by validation\n",
         study.coefficients.len(),
-        setup.distribution,
+        study.factors.len(),
+        format!("{:?}", setup.distribution).to_lowercase(),
         setup.spread_percent,
         setup.seed,
         study.redraws()
     );
+    out += &format!(
+        "  {completed} of {samples} completed (P {:.3}): the statistics below are of them\n",
+        share(completed)
+    );
+    for failure in study.failures() {
+        out += &format!(
+            "  {} (P {:.3}); the first: {}\n",
+            failure.sentence(samples),
+            study.probability_of(&failure),
+            failure.first
+        );
+    }
+    out
+}
+
+fn table(study: &MonteCarlo, context: &str) -> String {
+    let mut out = head(study, context);
     // As wide as the longest label (a margin's or a pull-out's), at least 42.
     let width = study
         .characteristics
@@ -258,24 +255,24 @@ fn table(study: &MonteCarlo, context: &str) -> String {
         .map(|c| c.label().chars().count())
         .fold(42, usize::max);
     out += &format!(
-        "  {:<width$} {:>11} {:>11} {:>11} {:>11} {:>11} {:>7}\n",
-        "characteristic", "file values", "mean", "5 %", "50 %", "95 %", "reached"
+        "  {:<width$} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9}\n",
+        "characteristic", "file values", "50 %", "5 %", "95 %", "mean", "completed"
     );
     let correlations = study.rank_correlations();
     for (k, spread) in study.spreads().iter().enumerate() {
         let c = study.characteristics[k];
         let Some(s) = spread else {
-            out += &format!("  {:<width$} no sample reaches it\n", c.label());
+            out += &format!("  {:<width$} no completed sample reaches it\n", c.label());
             continue;
         };
         out += &format!(
-            "  {:<width$} {:>11} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>7}\n",
+            "  {:<width$} {:>11} {:>11.4} {:>11.4} {:>11.4} {:>11.4} {:>9}\n",
             c.label(),
             s.nominal.map_or("-".to_string(), |v| format!("{v:.4}")),
-            s.mean,
-            s.p5,
             s.p50,
+            s.p5,
             s.p95,
+            s.mean,
             s.count
         );
         let mut strongest: Vec<(usize, f64)> = correlations
@@ -287,7 +284,7 @@ fn table(study: &MonteCarlo, context: &str) -> String {
         let named: Vec<String> = strongest
             .iter()
             .take(STRONGEST)
-            .map(|(i, rho)| format!("{} {rho:+.2}", study.coefficients[*i].symbol))
+            .map(|(i, rho)| format!("{} {rho:+.2}", study.factors[*i].symbol))
             .collect();
         if !named.is_empty() {
             out += &format!("      rank correlation: {}\n", named.join(", "));
@@ -304,7 +301,7 @@ fn probability_text(rate: &PassRate) -> String {
     })
 }
 
-/// Each criterion's value (file values, mean, 5, 50, 95 %), its limit and the
+/// Each criterion's value (file values, 50, 5, 95 %, mean), its limit and the
 /// probability of passing it; nothing for a maneuver's study.
 fn pass_table(rates: &[PassRate]) -> String {
     if rates.is_empty() {
@@ -312,7 +309,7 @@ fn pass_table(rates: &[PassRate]) -> String {
     }
     let mut out = format!(
         "  MSC.137 criteria over the samples\n  {:<30} {:>4} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  probability of passing\n",
-        "criterion", "unit", "file", "mean", "5 %", "50 %", "95 %", "limit"
+        "criterion", "unit", "file", "50 %", "5 %", "95 %", "mean", "limit"
     );
     for rate in rates {
         let c = rate.criterion;
@@ -328,7 +325,7 @@ fn pass_table(rates: &[PassRate]) -> String {
             |p| {
                 format!(
                     "{:>9.3} {:>9.3} {:>9.3} {:>9.3}",
-                    p.mean, p.p5, p.p50, p.p95
+                    p.p50, p.p5, p.p95, p.mean
                 )
             },
         );
@@ -371,12 +368,12 @@ fn json(study: &MonteCarlo) -> serde_json::Value {
         .map(|(k, spread)| {
             let c = study.characteristics[k];
             let rank_correlation: serde_json::Map<String, serde_json::Value> = study
-                .coefficients
+                .factors
                 .iter()
                 .zip(&correlations)
-                .map(|(coefficient, row)| {
+                .map(|(factor, row)| {
                     (
-                        coefficient.key.clone(),
+                        factor.key.clone(),
                         row[k].map_or(serde_json::Value::Null, serde_json::Value::from),
                     )
                 })
@@ -384,11 +381,34 @@ fn json(study: &MonteCarlo) -> serde_json::Value {
             match spread {
                 Some(s) => serde_json::json!({
                     "key": c.key(), "nominal": s.nominal, "reached": s.count,
-                    "mean": s.mean, "p5": s.p5, "p50": s.p50, "p95": s.p95,
+                    "p50": s.p50, "p5": s.p5, "p95": s.p95, "mean": s.mean,
                     "rank_correlation": rank_correlation,
                 }),
                 None => serde_json::json!({"key": c.key(), "reached": 0}),
             }
+        })
+        .collect();
+    let failures: Vec<serde_json::Value> = study
+        .failures()
+        .iter()
+        .map(|f| {
+            serde_json::json!({
+                "cause": f.cause, "count": f.count,
+                "probability": study.probability_of(f), "first": f.first,
+            })
+        })
+        .collect();
+    // Each factor and the coefficients it scales (one, or a curve's terms).
+    let factors: Vec<serde_json::Value> = study
+        .factors
+        .iter()
+        .map(|f| {
+            let members: Vec<&str> = f
+                .members
+                .iter()
+                .filter_map(|&m| study.coefficients.get(m).map(|c| c.key.as_str()))
+                .collect();
+            serde_json::json!({"key": f.key, "symbol": f.symbol, "coefficients": members})
         })
         .collect();
     let mut value = serde_json::json!({
@@ -397,8 +417,11 @@ fn json(study: &MonteCarlo) -> serde_json::Value {
         "distribution": format!("{:?}", study.setup.distribution).to_lowercase(),
         "seed": study.setup.seed,
         "redraws": study.redraws(),
-        "failed": study.samples.iter().filter(|s| s.outcome.is_err()).count(),
+        "completed": study.completed(),
+        "failed": study.samples.len() - study.completed(),
+        "failures": failures,
         "coefficients": study.coefficients.iter().map(|c| c.key.clone()).collect::<Vec<_>>(),
+        "factors": factors,
         "characteristics": characteristics,
     });
     let rates = study.pass_rates();

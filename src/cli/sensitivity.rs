@@ -6,10 +6,9 @@
 //! criteria. Ctrl-C stops the sweep cleanly.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
-use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
+use super::study_args::{CANCEL, StudyArgs};
 use quadrant::atomic_write::write_atomically;
 use quadrant::sensitivity::{
     DEFAULT_PERCENT, PERCENT_RANGE, SensitivityError, SweepSetup, run_sweep, sweep,
@@ -17,23 +16,9 @@ use quadrant::sensitivity::{
 
 #[derive(Debug, clap::Args)]
 #[command(group(clap::ArgGroup::new("what").required(true).args(["characteristic", "all"])))]
-#[command(group(clap::ArgGroup::new("subject").required(true).args(["maneuver", "trials"])))]
 pub struct SensitivityArgs {
     #[command(flatten)]
-    ship: ShipArgs,
-    /// Simulation condition: cprm, cprs or csrs.
-    #[arg(long, value_parser = parse_condition)]
-    condition: quadrant::condition::Condition,
-    /// zigzag:DELTA/PSI, turning:DELTA or crashback:DELTA (degrees; negative rudder is
-    /// starboard).
-    #[arg(long, value_name = "SPEC", value_parser = parse_maneuver)]
-    maneuver: Option<ManeuverArg>,
-    /// Sweep the MSC.137 trials instead of a maneuver (the set of `quadrant trials`
-    /// without spiral and pull-out, at the approach speed): the characteristics are
-    /// the criteria's margins, limit - value (positive passes), e.g.
-    /// tactical_diameter_over_L_margin.
-    #[arg(long)]
-    trials: bool,
+    study: StudyArgs,
     /// The characteristic to rank by, by its `run --json` name (tactical_diameter_m,
     /// alpha_01_deg, head_reach_m, ...) or in words ("tactical diameter"); with
     /// --trials a margin's name or its criterion's (tactical_diameter_over_L).
@@ -82,39 +67,24 @@ fn parse_percent(text: &str) -> Result<f64, String> {
     }
 }
 
-/// Set by Ctrl-C: the sweep starts no further run and the command stops.
-static CANCEL: AtomicBool = AtomicBool::new(false);
-
 pub fn run(args: SensitivityArgs) -> Result<String, String> {
-    if !cfg!(feature = "plot") && (args.png.is_some() || args.svg.is_some()) {
-        return Err(
-            "this build has no plot engine: --png and --svg need the `plot` feature \
-             (build with --features plot)"
-                .to_string(),
-        );
-    }
-    let file = args.ship.load_file()?;
-    let (subject, spec) = subject_of(args.maneuver.as_ref(), &file);
+    let start = args
+        .study
+        .start("sensitivity", args.png.is_some() || args.svg.is_some())?;
+    let (file, bar, context) = (&start.file, &start.bar, &start.context);
     let setup = SweepSetup {
         percent: args.percent,
         include_dimensions: args.dimensions,
-        ..SweepSetup::new(args.condition, subject)
+        ..SweepSetup::new(args.study.condition, start.subject.clone())
     };
-    ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed))
-        .map_err(|e| format!("cannot catch Ctrl-C: {e}"))?;
-    let bar = super::progress_bar("sensitivity");
-    let progress = |_: usize, total: usize| {
-        bar.set_length(total as u64);
-        bar.inc(1);
-    };
-    let context = format!("{}, {}, {spec}", file.name, args.condition);
-    let failed = |e: SensitivityError| match e {
-        SensitivityError::Cancelled => "interrupted: the sweep stopped at Ctrl-C".to_string(),
-        other => format!("{spec}: {other}"),
+    let progress = start.progress();
+    let failed = |e: SensitivityError| {
+        let cancelled = e == SensitivityError::Cancelled;
+        start.failed("sweep", cancelled, e.to_string())
     };
     match &args.characteristic {
         Some(name) if !args.all => {
-            let result = sweep(&file, &setup, name, &progress, &CANCEL);
+            let result = sweep(file, &setup, name, &progress, &CANCEL);
             bar.finish_and_clear();
             let result = result.map_err(failed)?;
             if let Some(path) = &args.csv {
@@ -124,15 +94,15 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
             if args.png.is_some() || args.svg.is_some() {
                 let figure = quadrant::plot::figures::tornado::figure(
                     &result,
-                    &context,
+                    context,
                     usize::from(args.bars),
                 );
                 write_figure(figure, &args)?;
             }
-            Ok(sweep_table(&result, &context))
+            Ok(sweep_table(&result, context))
         }
         _ => {
-            let runs = run_sweep(&file, &setup, &progress, &CANCEL);
+            let runs = run_sweep(file, &setup, &progress, &CANCEL);
             bar.finish_and_clear();
             let matrix = runs.map_err(failed)?.matrix();
             if let Some(path) = &args.csv {
@@ -142,7 +112,7 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
             if args.png.is_some() || args.svg.is_some() {
                 let figure = quadrant::plot::figures::heat_map::figure(
                     &matrix,
-                    &context,
+                    context,
                     usize::from(args.bars),
                 );
                 write_figure(figure, &args)?;
@@ -150,7 +120,7 @@ pub fn run(args: SensitivityArgs) -> Result<String, String> {
             if args.json {
                 super::to_json(&matrix_json(&matrix))
             } else {
-                Ok(matrix_table(&matrix, &context))
+                Ok(matrix_table(&matrix, context))
             }
         }
     }

@@ -10,9 +10,12 @@
 
 use crate::ship::file::ShipFile;
 
+pub mod curves;
 pub mod edits;
 mod scalars;
 use scalars::scalars;
+
+pub use curves::Curve;
 
 /// The paper's grouping of the coefficients, in catalogue order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

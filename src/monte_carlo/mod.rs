@@ -1,11 +1,18 @@
-//! Monte Carlo: how uncertainties of the coefficients combine. Every coefficient of
-//! the chosen groups is drawn independently around its file value (normal with sigma,
-//! or uniform with half-width, P % of the value), each drawn ship is simulated (in
-//! parallel), and the spread of every characteristic and of the track is reported
-//! ([`statistics`]).
+//! Monte Carlo: how uncertainties of the coefficients combine. The coefficients of the
+//! chosen groups are drawn around their file values (normal with sigma, or uniform
+//! with half-width, P % of the value), each drawn ship is simulated (in parallel), and
+//! the spread of every characteristic and of the track is reported ([`statistics`]).
+//! docs/studies.md says how each group is drawn.
 //!
+//! - A coefficient is scaled by its own factor, except the terms of one physical
+//!   curve ([`crate::coefficients::Curve`]: the thrust and torque curves, the rudder's
+//!   lift and drag tables, the cross-flow distribution), which share one factor per
+//!   curve ([`draws`]): P % is then P % on the curve's value.
 //! - A draw that the ship file's validation rejects is drawn again, and the redraws
 //!   are counted; after [`MAX_REDRAWS`] the sample fails with the reason.
+//! - A sample whose run fails, or whose maneuver does not complete its definition (a
+//!   zigzag that goes into a loop), is no value: it is counted by cause
+//!   ([`failures`]) and left out of every statistic.
 //! - A coefficient whose value is 0 has no relative spread and stays 0.
 //! - The subject is a maneuver or the MSC.137 trials ([`StudySubject`]); with the
 //!   trials each sample's verdicts are kept too, and [`MonteCarlo::pass_rates`] gives
@@ -14,13 +21,14 @@
 //!   seed gives the same samples in any order of the parallel runs, and the output
 //!   is byte-identical.
 
+pub mod draws;
+pub mod failures;
 pub mod statistics;
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rand::SeedableRng;
 use rand::rngs::ChaCha8Rng;
-use rand_distr::{Distribution as _, Normal, Uniform};
 use rayon::prelude::*;
 use thiserror::Error;
 
@@ -34,6 +42,8 @@ use crate::simulation::history::{Component, History};
 pub use crate::study::StudySubject;
 use crate::study::SubjectRun;
 use crate::trials::{Criterion, Verdict};
+pub use draws::Factor;
+pub use failures::{FailureCount, SampleFailure};
 
 /// Draws of one sample that validation may reject before the sample fails.
 pub const MAX_REDRAWS: usize = 1000;
@@ -97,19 +107,12 @@ pub enum MonteCarloError {
     Cancelled,
 }
 
-/// Why one sample has no run.
-#[derive(Debug, Error, Clone, PartialEq)]
-pub enum SampleFailure {
-    #[error("no valid draw in {MAX_REDRAWS} tries: {0}")]
-    NoValidDraw(String),
-    #[error("{0}")]
-    Run(String),
-}
-
-/// One sample: the drawn values, the redraws it took, and its run's characteristics
-/// and track, or why it failed.
+/// One sample: the drawn factors and values, the redraws it took, and its run's
+/// characteristics and track, or why it failed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sample {
+    /// In the order of [`MonteCarlo::factors`].
+    pub factors: Vec<f64>,
     /// In the order of [`MonteCarlo::coefficients`].
     pub values: Vec<f64>,
     pub redraws: usize,
@@ -162,6 +165,8 @@ pub struct MonteCarlo {
     pub ship_name: String,
     pub setup: MonteCarloSetup,
     pub coefficients: Vec<Drawn>,
+    /// The factors drawn: one per coefficient, or per curve of several.
+    pub factors: Vec<Factor>,
     pub characteristics: Vec<Characteristic>,
     /// The criteria judged on each sample: MSC.137's for the trials, none for a
     /// maneuver.
@@ -179,6 +184,15 @@ impl MonteCarlo {
     pub fn redraws(&self) -> usize {
         self.samples.iter().map(|s| s.redraws).sum()
     }
+
+    /// The index in [`MonteCarlo::factors`] of the factor that scales the coefficient
+    /// with key `key`.
+    pub fn factor_of(&self, key: &str) -> Option<usize> {
+        let coefficient = self.coefficients.iter().position(|c| c.key == key)?;
+        self.factors
+            .iter()
+            .position(|f| f.members.contains(&coefficient))
+    }
 }
 
 /// Positions at `times` while the history lasts.
@@ -194,12 +208,15 @@ fn track(history: &History, times: &[f64]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn run(file: &ShipFile, setup: &MonteCarloSetup) -> Result<SubjectRun, String> {
+fn run(file: &ShipFile, setup: &MonteCarloSetup) -> Result<SubjectRun, SampleFailure> {
     let ship = Ship::from_file(file);
     setup
         .subject
         .run(&ship, setup.condition)
-        .map_err(|e| e.to_string())
+        .map_err(|e| SampleFailure::Run {
+            cause: e.cause(),
+            message: e.to_string(),
+        })
 }
 
 fn outcome(run: SubjectRun, times: &[f64]) -> Outcome {
@@ -239,29 +256,6 @@ fn sample_seed(seed: u64, index: usize) -> u64 {
     z ^ (z >> 31)
 }
 
-/// One draw of every coefficient in `drawn` around its file value.
-fn draw(
-    rng: &mut ChaCha8Rng,
-    coefficients: &[&Coefficient],
-    file: &ShipFile,
-    setup: &MonteCarloSetup,
-) -> Vec<f64> {
-    let p = setup.spread_percent / 100.0;
-    coefficients
-        .iter()
-        .map(|c| {
-            let value = c.get(file);
-            let factor = match setup.distribution {
-                Distribution::Normal => Normal::new(1.0, p).map_or(1.0, |d| d.sample(rng)),
-                Distribution::Uniform => {
-                    Uniform::new_inclusive(1.0 - p, 1.0 + p).map_or(1.0, |d| d.sample(rng))
-                }
-            };
-            value * factor
-        })
-        .collect()
-}
-
 /// Runs the study: the nominal run, then the samples in parallel. `progress(done,
 /// total)` is called after each run; once `cancel` is set no further sample starts.
 pub fn monte_carlo(
@@ -290,7 +284,9 @@ pub fn monte_carlo(
         return Err(MonteCarloError::NoGroups);
     }
     let offered = setup.subject.characteristics();
-    let nominal_run = run(file, setup).map_err(MonteCarloError::NominalRun)?;
+    let nominal_run = run(file, setup).map_err(|e| MonteCarloError::NominalRun(e.to_string()))?;
+    let factors = draws::factors(&chosen);
+    let nominal_values: Vec<f64> = chosen.iter().map(|c| c.get(file)).collect();
     let times = nominal_run
         .run
         .as_ref()
@@ -308,17 +304,17 @@ pub fn monte_carlo(
             let mut rng = ChaCha8Rng::seed_from_u64(sample_seed(setup.seed, index));
             let mut redraws = 0;
             let sample = loop {
-                let values = draw(&mut rng, &chosen, file, setup);
+                let (drawn_factors, values) =
+                    draws::draw(&mut rng, &factors, &nominal_values, setup);
                 let mut drawn = file.clone();
                 for (c, v) in chosen.iter().zip(&values) {
                     c.set(&mut drawn, *v);
                 }
                 match validate(&drawn) {
                     Ok(()) => {
-                        let outcome = run(&drawn, setup)
-                            .map(|r| outcome(r, &times))
-                            .map_err(SampleFailure::Run);
+                        let outcome = run(&drawn, setup).map(|r| outcome(r, &times));
                         break Sample {
+                            factors: drawn_factors,
                             values,
                             redraws,
                             outcome,
@@ -327,6 +323,7 @@ pub fn monte_carlo(
                     Err(violations) if redraws + 1 >= MAX_REDRAWS => {
                         let first = violations.first().map(ToString::to_string);
                         break Sample {
+                            factors: drawn_factors,
                             values,
                             redraws,
                             outcome: Err(SampleFailure::NoValidDraw(first.unwrap_or_default())),
@@ -354,6 +351,7 @@ pub fn monte_carlo(
                 nominal: c.get(file),
             })
             .collect(),
+        factors,
         characteristics: offered,
         criteria: setup.subject.criteria(),
         nominal,
@@ -371,49 +369,5 @@ mod tests {
         assert_eq!(sample_seed(7, 3), sample_seed(7, 3));
         assert_ne!(sample_seed(7, 3), sample_seed(7, 4));
         assert_ne!(sample_seed(7, 3), sample_seed(8, 3));
-    }
-
-    #[test]
-    fn draws_scatter_by_the_spread() {
-        let file = match crate::ship::io::bundled_tanker() {
-            Ok(f) => f,
-            Err(e) => panic!("{e}"),
-        };
-        let all = catalogue(&file);
-        let k_lr: Vec<&Coefficient> = all.iter().filter(|c| c.key == "rudder.k_LR").collect();
-        let setup = MonteCarloSetup {
-            condition: Condition::Csrs,
-            subject: crate::maneuver::Maneuver::parse("turning:-35")
-                .unwrap_or_else(|e| panic!("{e}"))
-                .into(),
-            samples: 1,
-            spread_percent: 10.0,
-            distribution: Distribution::Uniform,
-            groups: MonteCarloSetup::default_groups(),
-            seed: 1,
-        };
-        let mut rng = ChaCha8Rng::seed_from_u64(42);
-        let draws: Vec<f64> = (0..4000)
-            .map(|_| draw(&mut rng, &k_lr, &file, &setup)[0] / file.rudder.k_LR)
-            .collect();
-        // Uniform on 0.9..1.1: mean 1, standard deviation 0.2 / sqrt(12).
-        let mean = draws.iter().sum::<f64>() / draws.len() as f64;
-        let sd =
-            (draws.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / draws.len() as f64).sqrt();
-        assert!(draws.iter().all(|d| (0.9..=1.1).contains(d)));
-        assert!((mean - 1.0).abs() < 0.003, "{mean}");
-        assert!((sd - 0.2 / 12f64.sqrt()).abs() < 0.003, "{sd}");
-        let normal = MonteCarloSetup {
-            distribution: Distribution::Normal,
-            ..setup
-        };
-        let draws: Vec<f64> = (0..4000)
-            .map(|_| draw(&mut rng, &k_lr, &file, &normal)[0] / file.rudder.k_LR)
-            .collect();
-        let mean = draws.iter().sum::<f64>() / draws.len() as f64;
-        let sd =
-            (draws.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / draws.len() as f64).sqrt();
-        assert!((mean - 1.0).abs() < 0.006, "{mean}");
-        assert!((sd - 0.1).abs() < 0.005, "{sd}");
     }
 }

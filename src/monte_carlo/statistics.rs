@@ -1,7 +1,8 @@
-//! What a Monte Carlo study says: the mean and the 5, 50 and 95 % percentiles of every
-//! characteristic, the rank correlation of each drawn coefficient with each
+//! What a Monte Carlo study says: the 5, 50 and 95 % percentiles (and the mean) of
+//! every characteristic, the rank correlation of each drawn factor with each
 //! characteristic, the envelope of the tracks, and for the trials the probability of
-//! passing each criterion.
+//! passing each criterion. All of them are over the completed samples only: a sample
+//! that failed or fell short of its maneuver ([`super::failures`]) is no value.
 
 use super::{Judged, MonteCarlo};
 use crate::characteristics::Characteristic;
@@ -194,18 +195,21 @@ impl MonteCarlo {
             .collect()
     }
 
-    /// Spearman's correlation of each drawn coefficient's factor, value / file value,
-    /// (rows) with each characteristic (columns), over the samples that reach it; None
-    /// where a series has no spread (a coefficient at 0). Against the factor rather
-    /// than the value, its sign agrees with the elasticity's for negative coefficients
-    /// too.
+    /// Spearman's correlation of each drawn factor (rows, [`MonteCarlo::factors`])
+    /// with each characteristic (columns), over the samples that reach it; None where
+    /// a series has no spread, or the factor scales only coefficients at 0. Against the
+    /// factor rather than the value, its sign agrees with the elasticity's for
+    /// negative coefficients too.
     pub fn rank_correlations(&self) -> Vec<Vec<Option<f64>>> {
-        (0..self.coefficients.len())
-            .map(|c| {
-                let nominal = self.coefficients[c].nominal;
+        (0..self.factors.len())
+            .map(|f| {
+                let moves = self.factors[f]
+                    .members
+                    .iter()
+                    .any(|&m| self.coefficients.get(m).is_some_and(|c| c.nominal != 0.0));
                 (0..self.characteristics.len())
                     .map(|k| {
-                        if nominal == 0.0 {
+                        if !moves {
                             return None;
                         }
                         let (drawn, reached): (Vec<f64>, Vec<f64>) = self
@@ -220,7 +224,7 @@ impl MonteCarlo {
                                     .get(k)
                                     .copied()
                                     .flatten()?;
-                                Some((s.values[c] / nominal, value))
+                                Some((*s.factors.get(f)?, value))
                             })
                             .unzip();
                         spearman(&drawn, &reached)

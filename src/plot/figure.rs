@@ -84,6 +84,17 @@ pub struct Label {
     pub text: String,
 }
 
+/// A text centred in a rectangle of data (a heat map's cell), drawn only where it
+/// fits inside it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CellText {
+    pub centre: [f64; 2],
+    /// Width and height of the rectangle, in data units.
+    pub size: [f64; 2],
+    pub text: String,
+    pub color: Color,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     /// Label with its unit, e.g. "beta (deg)".
@@ -156,6 +167,8 @@ pub struct Panel {
     pub series_times_s: Vec<Vec<f64>>,
     /// Texts at data points; they do not widen the data's range.
     pub labels: Vec<Label>,
+    /// Texts centred in rectangles of data, where they fit.
+    pub cell_texts: Vec<CellText>,
     /// Lines of text in a box at the panel's top left (a readout).
     pub notes: Vec<String>,
 }
@@ -174,6 +187,7 @@ impl Panel {
             legend: LegendPosition::TopRight,
             series_times_s: Vec::new(),
             labels: Vec::new(),
+            cell_texts: Vec::new(),
             notes: Vec::new(),
         }
     }

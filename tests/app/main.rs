@@ -466,7 +466,7 @@ fn cancel_stops_a_running_sweep_and_another_characteristic_re_ranks_without_runs
     harness.run_steps(2);
     let view = harness.state().sensitivity();
     assert!(view.sweep.is_none());
-    assert_eq!(view.problem.as_deref(), Some("the sweep was cancelled"));
+    assert_eq!(view.problem(), Some("the sweep was cancelled"));
     // A whole sweep, then the advance instead of the tactical diameter: re-ranked from
     // the same runs.
     harness.get_by_label("Run sweep").click();

@@ -126,9 +126,11 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
     assert!(failed <= 2, "{failed} of 20 failed");
     assert_eq!(d.count, 20 - failed);
     harness.get_by_label_contains(&format!(
-        "20 samples of {} coefficients ({failed} failed",
-        core.coefficients.len()
+        "20 samples of {} coefficients in {} factors",
+        core.coefficients.len(),
+        core.factors.len()
     ));
+    harness.get_by_label_contains(&format!("{} of 20 completed", 20 - failed));
     assert!(d.p5 < d.p50 && d.p50 < d.p95, "{d:?}");
     // Table 5, CSRS -35 deg: 1167 m, inside the 5-95 % band of a 5 % spread.
     assert!(d.p5 < 1167.0 && d.p95 > 1167.0, "{d:?}");
@@ -157,7 +159,7 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
     assert_eq!(figures[0].panels.len(), 4);
     assert_eq!(
         figures[0].panels[3].title,
-        format!("tactical diameter of {} samples", d.count)
+        format!("tactical diameter of {} samples of 20", d.count)
     );
 
     // A large study, cancelled: it says so and the finished one stays.
@@ -171,7 +173,7 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
     harness.run_steps(2);
     let view = harness.state().monte_carlo();
     assert!(!view.is_running());
-    assert_eq!(view.problem.as_deref(), Some("the study was cancelled"));
+    assert_eq!(view.problem(), Some("the study was cancelled"));
     assert_eq!(view.study.as_ref().unwrap().samples.len(), 20);
 }
 

@@ -12,6 +12,7 @@ pub mod playback;
 mod runs_view;
 pub mod sensitivity;
 mod study_controls;
+mod study_run;
 mod trials;
 
 use std::sync::Arc;

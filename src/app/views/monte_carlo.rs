@@ -2,21 +2,17 @@
 //! every coefficient of the chosen groups drawn around its value, the study run on the
 //! background worker with a progress bar and a Cancel button, then the tracks'
 //! envelope (on the trajectory's axes, y0 across and x0 up), histograms of the chosen
-//! characteristics and a table of every characteristic's mean and percentiles.
+//! characteristics and a table of every characteristic's percentiles (the median
+//! first) and mean, over the completed samples; the others are counted by cause.
 
 use std::sync::Arc;
-use std::time::Duration;
 
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
-use super::figures::edited_caption;
-use super::study_controls::{
-    cancel_and_progress, run_button, session_subject, study_context, subject_switch,
-};
+use super::study_controls::{session_subject, subject_switch};
+use super::study_run::{Arrived, StudyRun};
 use super::{AppView, ViewContext};
-use crate::app::background::{Background, WorkerFailed, repaint};
-use crate::app::plot_view::PlotView;
 use crate::app::session::Session;
 use crate::characteristics::Characteristic;
 use crate::coefficients::Group;
@@ -29,12 +25,8 @@ use crate::plot::figure::Figure;
 use crate::plot::figures::monte_carlo as figure;
 use crate::trials::Criterion;
 
-/// The longest a test or screenshot waits for a study.
-const WAIT: Duration = Duration::from_secs(600);
 /// Histograms shown beside the envelope at first (as on the command line).
 const FIRST_HISTOGRAMS: usize = 2;
-
-type StudyResult = Result<MonteCarlo, MonteCarloError>;
 
 pub struct MonteCarloView {
     pub samples: usize,
@@ -47,7 +39,7 @@ pub struct MonteCarloView {
     /// Study the MSC.137 trials (their margins and the probability of passing each
     /// criterion) instead of the maneuver.
     pub trials: bool,
-    worker: Background<(), StudyResult>,
+    run: StudyRun<MonteCarlo, MonteCarloError>,
     pub study: Option<Arc<MonteCarlo>>,
     spreads: Vec<Option<Spread>>,
     /// Per characteristic of the study: the coefficient with the largest |rank
@@ -58,12 +50,6 @@ pub struct MonteCarloView {
     /// Whether the study's nominal ship had edited coefficients (its legend then says
     /// so rather than "file values").
     edited: bool,
-    context: String,
-    caption: String,
-    figures: Arc<Vec<Figure>>,
-    revision: u64,
-    pub problem: Option<String>,
-    plot: PlotView,
 }
 
 impl Default for MonteCarloView {
@@ -75,18 +61,12 @@ impl Default for MonteCarloView {
             groups: MonteCarloSetup::default_groups(),
             seed: 1,
             trials: false,
-            worker: Background::default(),
+            run: StudyRun::default(),
             study: None,
             spreads: Vec::new(),
             strongest: Vec::new(),
             histograms: Vec::new(),
             edited: false,
-            context: String::new(),
-            caption: String::new(),
-            figures: Arc::new(Vec::new()),
-            revision: 0,
-            problem: None,
-            plot: PlotView::default(),
         }
     }
 }
@@ -114,7 +94,12 @@ fn distribution_name(distribution: Distribution) -> &'static str {
 
 impl MonteCarloView {
     pub fn is_running(&self) -> bool {
-        self.worker.is_running(())
+        self.run.is_running()
+    }
+
+    /// Why the last study could not start or finish, if it could not.
+    pub fn problem(&self) -> Option<&str> {
+        self.run.problem.as_deref()
     }
 
     /// The study's setup from the controls and the session's condition and maneuver
@@ -137,68 +122,58 @@ impl MonteCarloView {
         let setup = match self.setup(session) {
             Ok(setup) => setup,
             Err(e) => {
-                self.problem = Some(e);
+                self.run.problem = Some(e);
                 return;
             }
         };
         let mut file = session.edited.clone();
         file.approach_speed_kn = session.speed_kn;
-        if let Some(ctx) = ctx {
-            self.worker.set_wake(repaint(ctx));
-        }
-        self.worker.request((), move |job| {
+        self.run.start(session, self.trials, ctx, move |job| {
             let report = |done: usize, total: usize| job.report(done, total);
             monte_carlo(&file, &setup, &report, job.cancel_flag())
         });
         self.edited = session.is_modified();
-        self.context = study_context(session, self.trials);
-        self.caption = edited_caption(session);
-        self.problem = None;
     }
 
     /// Asks the running study to stop; no sample starts after it, and it reports
     /// "cancelled".
     pub fn cancel(&self) {
-        self.worker.cancel(());
+        self.run.cancel();
     }
 
     /// Takes a finished study; true when one arrived.
     pub fn poll(&mut self) -> bool {
-        let done = self.worker.poll();
+        let done = self.run.poll();
         self.accept(done)
     }
 
     /// Blocks until a running study has finished (tests and screenshots).
     pub fn wait(&mut self) {
-        let done = self.worker.wait(WAIT);
+        let done = self.run.wait();
         self.accept(done);
     }
 
-    fn accept(&mut self, done: Vec<((), Result<StudyResult, WorkerFailed>)>) -> bool {
-        let Some(((), outcome)) = done.into_iter().last() else {
-            return false;
+    fn accept(&mut self, done: Arrived<MonteCarlo>) -> bool {
+        let study = match done {
+            Arrived::Nothing => return false,
+            Arrived::Failed => return true,
+            Arrived::Study(study) => study,
         };
-        match outcome {
-            Err(e) => self.problem = Some(e.to_string()),
-            Ok(Err(e)) => self.problem = Some(e.to_string()),
-            Ok(Ok(study)) => {
-                self.spreads = study.spreads();
-                self.strongest = strongest_correlations(&study);
-                // Keep the histograms chosen where the new study has them.
-                self.histograms
-                    .retain(|c| study.characteristics.contains(c));
-                if self.histograms.is_empty() {
-                    self.histograms = study
-                        .characteristics
-                        .iter()
-                        .copied()
-                        .take(FIRST_HISTOGRAMS)
-                        .collect();
-                }
-                self.study = Some(Arc::new(study));
-                self.redraw();
-            }
+        self.spreads = study.spreads();
+        self.strongest = strongest_correlations(&study);
+        // Keep the histograms chosen where the new study has them.
+        self.histograms
+            .retain(|c| study.characteristics.contains(c));
+        if self.histograms.is_empty() {
+            self.histograms = study
+                .characteristics
+                .iter()
+                .copied()
+                .take(FIRST_HISTOGRAMS)
+                .collect();
         }
+        self.study = Some(Arc::new(study));
+        self.redraw();
         true
     }
 
@@ -221,7 +196,7 @@ impl MonteCarloView {
         let Some(study) = &self.study else {
             return;
         };
-        let mut figure = figure::figure(study, &self.histograms, &self.context);
+        let mut figure = figure::figure(study, &self.histograms, &self.run.context);
         if self.edited {
             for series in figure.panels.iter_mut().flat_map(|p| &mut p.series) {
                 if series.label == "file values" {
@@ -229,9 +204,8 @@ impl MonteCarloView {
                 }
             }
         }
-        figure.caption = self.caption.clone();
-        self.figures = Arc::new(vec![figure]);
-        self.revision += 1;
+        figure.caption = self.run.caption.clone();
+        self.run.set_figures(vec![figure]);
     }
 
     fn controls(&mut self, ui: &mut egui::Ui, session: &Session) {
@@ -272,41 +246,41 @@ impl MonteCarloView {
                 }
             })
             .response
-            .on_hover_text("the coefficient groups drawn; each coefficient independently");
+            .on_hover_text(
+                "the coefficient groups drawn: each coefficient by its own factor, the terms of \
+                 one curve (thrust, torque, rudder lift and drag, cross-flow drag) by one factor",
+            );
             let label = ui.label("Seed");
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(label.id);
-            if run_button(
-                ui,
-                ("Run study", "draw the ships and simulate each on all cores"),
-                self.is_running(),
-            ) {
+            let button = ("Run study", "draw the ships and simulate each on all cores");
+            if self.run.run_row(ui, button) {
                 self.start(session, Some(ui.ctx()));
-            }
-            // After a start, so that its Cancel shows in the same frame.
-            if cancel_and_progress(ui, self.is_running(), self.worker.progress(())) {
-                self.cancel();
             }
         });
     }
 
-    /// One line on the study: samples, failures (the first one's reason) and redraws.
-    fn summary(study: &MonteCarlo) -> String {
-        let failures: Vec<_> = study
-            .samples
-            .iter()
-            .filter_map(|s| s.outcome.as_ref().err())
-            .collect();
-        let first = failures
-            .first()
-            .map_or(String::new(), |e| format!(", the first: {e}"));
-        format!(
-            "{} samples of {} coefficients ({} failed{first}); {} draws rejected by the ship file's validation and drawn again.",
-            study.samples.len(),
+    /// The lines on the study: samples and factors, redraws, and how many samples
+    /// completed, the others by cause with their probability.
+    pub fn summary(study: &MonteCarlo) -> Vec<String> {
+        let samples = study.samples.len();
+        let completed = study.completed();
+        let mut lines = vec![format!(
+            "{samples} samples of {} coefficients in {} factors; {} draws rejected by the ship file's validation and drawn again. {completed} of {samples} completed (P {:.3}): the statistics are of them.",
             study.coefficients.len(),
-            failures.len(),
-            study.redraws()
-        )
+            study.factors.len(),
+            study.redraws(),
+            completed as f64 / samples.max(1) as f64,
+        )];
+        lines.extend(study.failures().iter().map(|f| {
+            format!(
+                "{} (P {:.3}); the first: {}",
+                f.sentence(samples),
+                study.probability_of(f),
+                f.first
+            )
+        }));
+        lines
     }
 
     /// The table: each characteristic's nominal value, mean and percentiles, the
@@ -326,11 +300,11 @@ impl MonteCarloView {
                 for head in [
                     "characteristic",
                     "nominal",
-                    "mean",
-                    "5 %",
                     "50 %",
+                    "5 %",
                     "95 %",
-                    "samples",
+                    "mean",
+                    "completed",
                     "largest rank correlation",
                 ] {
                     ui.strong(head);
@@ -347,7 +321,7 @@ impl MonteCarloView {
                     match self.spreads.get(index).copied().flatten() {
                         Some(s) => {
                             ui.label(s.nominal.map_or("-".into(), format_value));
-                            for value in [s.mean, s.p5, s.p50, s.p95] {
+                            for value in [s.p50, s.p5, s.p95, s.mean] {
                                 ui.label(format_value(value));
                             }
                             ui.label(s.count.to_string());
@@ -388,27 +362,33 @@ impl MonteCarloView {
 
     fn show(&mut self, ui: &mut egui::Ui, session: &Session, render_state: Option<&RenderState>) {
         self.controls(ui, session);
-        if let Some(problem) = &self.problem {
+        if let Some(problem) = &self.run.problem {
             ui.colored_label(egui::Color32::DARK_RED, problem);
         }
         let Some(study) = self.study.clone() else {
             ui.add_space(12.0);
             ui.label(
-                "Run a study to see how uncertain coefficients combine: every coefficient of \
-                 the chosen groups is drawn independently around its value, each drawn ship \
-                 simulated, and the spread of the track and of every characteristic shown.",
+                "Run a study to see how uncertain coefficients combine: the coefficients of \
+                 the chosen groups are drawn around their values (a curve's terms by one \
+                 factor), each drawn ship simulated, and the spread of the track and of every \
+                 characteristic shown over the samples that complete the maneuver.",
             );
             return;
         };
-        ui.label(Self::summary(&study));
+        for (i, line) in Self::summary(&study).into_iter().enumerate() {
+            if i == 0 {
+                ui.label(line);
+            } else {
+                ui.colored_label(egui::Color32::from_rgb(170, 90, 0), line);
+            }
+        }
         // The table's rows under the plot, the plot in the rest.
         let row_height = ui.spacing().interact_size.y + ui.spacing().item_spacing.y;
         let table_height = row_height * (study.characteristics.len() + 1) as f32 + 8.0;
         let plot_height = (ui.available_height() - table_height).max(240.0);
         let size = egui::vec2(ui.available_width(), plot_height);
         ui.allocate_ui(size, |ui| {
-            self.plot
-                .show(ui, render_state, &self.figures, self.revision);
+            self.run.show_plot(ui, render_state);
         });
         egui::ScrollArea::vertical().show(ui, |ui| self.table(ui));
     }
@@ -435,8 +415,8 @@ fn strongest_correlations(study: &MonteCarlo) -> Vec<Option<(String, f64)>> {
         .map(|k| {
             correlations
                 .iter()
-                .zip(&study.coefficients)
-                .filter_map(|(row, c)| Some((c.symbol.clone(), row.get(k).copied().flatten()?)))
+                .zip(&study.factors)
+                .filter_map(|(row, f)| Some((f.symbol.clone(), row.get(k).copied().flatten()?)))
                 .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
         })
         .collect()
@@ -452,15 +432,15 @@ impl AppView for MonteCarloView {
     }
 
     fn figures(&mut self, _session: &Session) -> Arc<Vec<Figure>> {
-        Arc::clone(&self.figures)
+        self.run.figures()
     }
 
     fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
-        self.plot.to_screen(panel, data)
+        self.run.plot.to_screen(panel, data)
     }
 
     fn fit(&mut self) {
-        self.plot.fit();
+        self.run.plot.fit();
     }
 
     fn is_busy(&self) -> bool {
@@ -468,7 +448,7 @@ impl AppView for MonteCarloView {
     }
 
     fn start_for_screenshot(&mut self, session: &Session, ctx: &egui::Context) {
-        if self.study.is_none() && !self.is_running() && self.problem.is_none() {
+        if self.run.wants_start(self.study.is_some()) {
             self.start(session, Some(ctx));
         }
     }

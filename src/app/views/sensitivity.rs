@@ -6,18 +6,14 @@
 //! bars select theirs too.
 
 use std::sync::Arc;
-use std::time::Duration;
 
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
-use super::figures::edited_caption;
-use super::study_controls::{
-    cancel_and_progress, run_button, session_subject, study_context, subject_switch,
-};
+use super::study_controls::{session_subject, subject_switch};
+use super::study_run::{Arrived, StudyRun};
 use super::{AppView, ViewContext};
-use crate::app::background::{Background, WorkerFailed, repaint};
-use crate::app::plot_view::PlotView;
+use crate::app::plot_view::HoverText;
 use crate::app::session::Session;
 use crate::characteristics::Characteristic;
 use crate::maneuver::Maneuver;
@@ -32,11 +28,6 @@ use crate::sensitivity::{
 };
 use crate::study::StudySubject;
 use crate::trials::Criterion;
-
-/// The longest a test or screenshot waits for a sweep.
-const WAIT: Duration = Duration::from_secs(600);
-
-type SweepResult = Result<SweepRuns, SensitivityError>;
 
 /// Which chart the view shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -56,7 +47,7 @@ pub struct SensitivityView {
     /// Sweep the MSC.137 trials' margins instead of the maneuver's characteristics.
     pub trials: bool,
     pub chart: Chart,
-    worker: Background<(), SweepResult>,
+    run: StudyRun<SweepRuns, SensitivityError>,
     /// The runs of the last finished sweep, their matrix, and their ranking of the
     /// chosen characteristic.
     runs: Option<Arc<SweepRuns>>,
@@ -67,13 +58,10 @@ pub struct SensitivityView {
     /// What the tornado shows and how it ranks, above the plot.
     tornado_note: String,
     /// The ship, condition and maneuver the runs were made for, for titles, and the
-    /// coefficients edited then, for the caption.
+    /// coefficients edited then, for the caption (those of the sweep started last are
+    /// the run's).
     context: String,
     caption: String,
-    figures: Arc<Vec<Figure>>,
-    revision: u64,
-    pub problem: Option<String>,
-    plot: PlotView,
 }
 
 impl Default for SensitivityView {
@@ -84,7 +72,7 @@ impl Default for SensitivityView {
             include_dimensions: false,
             trials: false,
             chart: Chart::HeatMap,
-            worker: Background::default(),
+            run: StudyRun::default(),
             runs: None,
             matrix: None,
             sweep: None,
@@ -92,10 +80,6 @@ impl Default for SensitivityView {
             tornado_note: String::new(),
             context: String::new(),
             caption: String::new(),
-            figures: Arc::new(Vec::new()),
-            revision: 0,
-            problem: None,
-            plot: PlotView::default(),
         }
     }
 }
@@ -155,7 +139,7 @@ impl SensitivityView {
             return None;
         }
         let point = tornado::bar_point(self.sweep.as_ref()?, DEFAULT_BARS, rank)?;
-        self.plot.to_screen(0, point)
+        self.run.plot.to_screen(0, point)
     }
 
     /// Where on screen the heat map's cell of matrix row `row` and column `column`
@@ -166,11 +150,16 @@ impl SensitivityView {
         }
         let matrix = self.matrix.as_ref()?;
         let point = heat_map::cell_point(matrix, DEFAULT_ROWS, row, column);
-        self.plot.to_screen(0, point)
+        self.run.plot.to_screen(0, point)
     }
 
     pub fn is_running(&self) -> bool {
-        self.worker.is_running(())
+        self.run.is_running()
+    }
+
+    /// Why the last sweep could not start, finish or rank, if it could not.
+    pub fn problem(&self) -> Option<&str> {
+        self.run.problem.as_deref()
     }
 
     /// Starts a sweep of the session's edited ship, condition, approach speed and
@@ -179,7 +168,7 @@ impl SensitivityView {
         let subject = match session_subject(session, self.trials) {
             Ok(subject) => subject,
             Err(e) => {
-                self.problem = Some(e);
+                self.run.problem = Some(e);
                 return;
             }
         };
@@ -188,7 +177,8 @@ impl SensitivityView {
             .filter(|c| subject.characteristics().contains(c))
             .or_else(|| default_characteristic(&subject))
         else {
-            self.problem = Some("a schedule of orders has no characteristics to sweep".to_owned());
+            self.run.problem =
+                Some("a schedule of orders has no characteristics to sweep".to_owned());
             return;
         };
         self.characteristic = Some(characteristic);
@@ -199,43 +189,33 @@ impl SensitivityView {
             include_dimensions: self.include_dimensions,
             ..SweepSetup::new(session.condition, subject)
         };
-        if let Some(ctx) = ctx {
-            self.worker.set_wake(repaint(ctx));
-        }
-        self.worker.request((), move |job| {
+        self.run.start(session, self.trials, ctx, move |job| {
             let report = |done: usize, total: usize| job.report(done, total);
             run_sweep(&file, &setup, &report, job.cancel_flag())
         });
-        self.problem = None;
     }
 
     /// Takes a finished sweep's result; true when one arrived. The charts' titles name
-    /// the session's ship, condition and maneuver.
-    pub fn poll(&mut self, session: &Session) -> bool {
-        let done = self.worker.poll();
-        self.accept(done, session)
+    /// the ship, condition and maneuver of the sweep's start.
+    pub fn poll(&mut self) -> bool {
+        let done = self.run.poll();
+        self.accept(done)
     }
 
-    fn accept(
-        &mut self,
-        done: Vec<((), Result<SweepResult, WorkerFailed>)>,
-        session: &Session,
-    ) -> bool {
-        let Some(((), outcome)) = done.into_iter().last() else {
-            return false;
+    fn accept(&mut self, done: Arrived<SweepRuns>) -> bool {
+        let runs = match done {
+            Arrived::Nothing => return false,
+            Arrived::Failed => return true,
+            Arrived::Study(runs) => runs,
         };
-        match outcome {
-            Err(e) => self.problem = Some(e.to_string()),
-            Ok(Err(e)) => self.problem = Some(e.to_string()),
-            Ok(Ok(runs)) => {
-                self.context = study_context(session, self.trials);
-                self.caption = edited_caption(session);
-                self.matrix = Some(Arc::new(runs.matrix()));
-                self.runs = Some(Arc::new(runs));
-                self.selected_cell = None;
-                self.rank();
-            }
-        }
+        self.context = self.run.context.clone();
+        self.caption = self.run.caption.clone();
+        let matrix = Arc::new(runs.matrix());
+        let runs = Arc::new(runs);
+        self.matrix = Some(matrix);
+        self.runs = Some(runs);
+        self.selected_cell = None;
+        self.rank();
         true
     }
 
@@ -247,11 +227,11 @@ impl SensitivityView {
         match runs.ranking(characteristic) {
             Ok(sweep) => {
                 self.sweep = Some(Arc::new(sweep));
-                self.problem = None;
+                self.run.problem = None;
             }
             Err(e) => {
                 self.sweep = None;
-                self.problem = Some(e.to_string());
+                self.run.problem = Some(e.to_string());
             }
         }
         self.redraw();
@@ -260,6 +240,14 @@ impl SensitivityView {
     /// Builds the chart shown: the heat map with the clicked cell outlined, or the
     /// chosen characteristic's tornado.
     fn redraw(&mut self) {
+        // The heat map's cells name themselves under the pointer; the tornado's bars
+        // keep the axes' readout.
+        self.run.plot.hover = match (self.chart, &self.matrix, &self.runs) {
+            (Chart::HeatMap, Some(matrix), Some(runs)) => {
+                Some(cell_hover(Arc::clone(matrix), Arc::clone(runs)))
+            }
+            _ => None,
+        };
         let figure = match self.chart {
             Chart::HeatMap => self.matrix.as_ref().map(|matrix| {
                 let mut figure = heat_map::figure(matrix, &self.context, DEFAULT_ROWS);
@@ -287,16 +275,16 @@ impl SensitivityView {
                 figure
             }),
         };
-        self.figures = Arc::new(
+        let caption = self.caption.clone();
+        self.run.set_figures(
             figure
                 .map(|mut figure| {
-                    figure.caption = self.caption.clone();
+                    figure.caption = caption;
                     figure
                 })
                 .into_iter()
                 .collect(),
         );
-        self.revision += 1;
     }
 
     /// Chooses the characteristic to rank by; a finished sweep is re-ranked at once,
@@ -329,14 +317,15 @@ impl SensitivityView {
     /// Asks the running sweep to stop; it finishes the runs in flight and reports
     /// "cancelled".
     pub fn cancel(&self) {
-        self.worker.cancel(());
+        self.run.cancel();
     }
 
     /// Blocks until a running sweep has finished (for tests and screenshots).
-    pub fn wait(&mut self, session: &Session) {
-        let done = self.worker.wait(WAIT);
-        self.accept(done, session);
+    pub fn wait(&mut self) {
+        let done = self.run.wait();
+        self.accept(done);
     }
+
     /// The characteristic picker: the maneuver's own characteristics, whatever they
     /// are; a new choice re-ranks the finished sweep and shows its tornado.
     fn characteristic_picker(&mut self, ui: &mut egui::Ui, subject: Option<&StudySubject>) {
@@ -392,12 +381,8 @@ impl SensitivityView {
             ui.checkbox(&mut self.include_dimensions, "main dimensions")
                 .on_hover_text("also sweep L_pp, B, C_B, the drafts, LCB and k_zz");
             let hover = "re-simulate with each coefficient at -p % and +p %";
-            if run_button(ui, ("Run sweep", hover), self.is_running()) {
+            if self.run.run_row(ui, ("Run sweep", hover)) {
                 self.start(session, Some(ui.ctx()));
-            }
-            // After a start, so that its Cancel shows in the same frame.
-            if cancel_and_progress(ui, self.is_running(), self.worker.progress(())) {
-                self.cancel();
             }
         });
         ui.horizontal(|ui| {
@@ -410,7 +395,7 @@ impl SensitivityView {
             ui.separator();
             self.characteristic_picker(ui, subject.as_ref());
         });
-        if let Some(problem) = &self.problem {
+        if let Some(problem) = &self.run.problem {
             ui.colored_label(egui::Color32::DARK_RED, problem);
         }
         if let Some(line) = self.runs.as_ref().and_then(|r| left_out_line(&r.left_out)) {
@@ -423,7 +408,7 @@ impl SensitivityView {
             }
             _ => {}
         }
-        if self.figures.is_empty() {
+        if !self.run.has_figures() {
             ui.add_space(12.0);
             ui.label(
                 "Run a sweep to see which coefficients move which characteristic: each is set \
@@ -433,9 +418,7 @@ impl SensitivityView {
             );
             return None;
         }
-        let point = self
-            .plot
-            .show(ui, render_state, &self.figures, self.revision)?;
+        let point = self.run.show_plot(ui, render_state)?;
         match self.chart {
             Chart::HeatMap => {
                 let (row, column) = heat_map::cell_at(self.matrix.as_ref()?, DEFAULT_ROWS, point)?;
@@ -447,7 +430,18 @@ impl SensitivityView {
     }
 }
 
-/// The heat map's colour key: what E is, and swatches from -limit to +limit.
+/// The heat map's hover: the cell's coefficient x characteristic, E, and each side's
+/// change and run.
+fn cell_hover(matrix: Arc<Matrix>, runs: Arc<SweepRuns>) -> HoverText {
+    Box::new(move |panel, point| {
+        (panel == 0)
+            .then(|| heat_map::cell_hover(&matrix, &runs, DEFAULT_ROWS, point))
+            .flatten()
+    })
+}
+
+/// The heat map's colour key: what E is, swatches from -limit to +limit, and where
+/// the limit comes from.
 fn color_key(ui: &mut egui::Ui, matrix: &Matrix) {
     let limit = heat_map::scale_limit(matrix, DEFAULT_ROWS);
     ui.horizontal(|ui| {
@@ -470,7 +464,10 @@ fn color_key(ui: &mut egui::Ui, matrix: &Matrix) {
                 format!("{e:+}")
             });
         }
-        ui.label("(full colour at and beyond the ends; grey: not computed)");
+        ui.label(format!(
+            "({}; grey: not computed)",
+            heat_map::scale_text(limit, heat_map::shown_largest(matrix, DEFAULT_ROWS))
+        ));
     });
 }
 
@@ -501,11 +498,11 @@ impl AppView for SensitivityView {
     }
 
     fn figures(&mut self, _session: &Session) -> Arc<Vec<Figure>> {
-        Arc::clone(&self.figures)
+        self.run.figures()
     }
 
     fn fit(&mut self) {
-        self.plot.fit();
+        self.run.plot.fit();
     }
 
     fn is_busy(&self) -> bool {
@@ -513,7 +510,7 @@ impl AppView for SensitivityView {
     }
 
     fn start_for_screenshot(&mut self, session: &Session, ctx: &egui::Context) {
-        if self.matrix.is_none() && !self.is_running() && self.problem.is_none() {
+        if self.run.wants_start(self.matrix.is_some()) {
             self.start(session, Some(ctx));
         }
     }

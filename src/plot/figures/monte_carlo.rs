@@ -1,7 +1,8 @@
 //! The figure of a Monte Carlo study ([`crate::monte_carlo`]): the envelope of the
 //! tracks (the 5-95 % band across the median track, the median and the nominal
 //! track) and a histogram of each chosen characteristic with its nominal value and
-//! its 5 and 95 % percentiles (and, for a criterion's margin, the limit at 0).
+//! its 5 and 95 % percentiles (and, for a criterion's margin, the limit at 0), all
+//! over the completed samples; the histograms name the others by cause.
 
 use crate::characteristics::Characteristic;
 use crate::monte_carlo::MonteCarlo;
@@ -26,7 +27,11 @@ fn envelope_panel(study: &MonteCarlo) -> Panel {
     // The band's construction (across the median) is in the legend: a long title
     // would shrink to fit a narrow panel.
     let mut panel = Panel::new(
-        format!("Tracks of {} samples", study.samples.len()),
+        format!(
+            "Tracks of {} completed samples of {}",
+            study.completed(),
+            study.samples.len()
+        ),
         Axis::new("y0 (m)"),
         Axis::new("x0 (m)"),
     );
@@ -91,8 +96,15 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
     let top = counts.iter().copied().max().unwrap_or(1) as f64;
     // Headroom above the tallest bar for the legend, which would cover it.
     let mut panel = Panel::new(
-        format!("{} of {} samples", characteristic.title(), values.len()),
-        Axis::new(characteristic.label()),
+        format!(
+            "{} of {} samples of {}",
+            characteristic.title(),
+            values.len(),
+            study.samples.len()
+        ),
+        // The title names the characteristic: the axis its symbol and unit, which fit
+        // a third of the figure's width.
+        Axis::new(characteristic.short_label()),
         Axis::with_range("samples", 0.0, LEGEND_HEADROOM * top),
     );
     for (bin, count) in counts.iter().enumerate() {
@@ -130,6 +142,12 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
         };
         panel.series.push(line);
     }
+    // The samples that are no values, by cause, in the headroom above the bars.
+    panel.notes = study
+        .failures()
+        .iter()
+        .map(|f| format!("not values: {}", f.sentence(study.samples.len())))
+        .collect();
     panel.legend = LegendPosition::TopRight;
     Some(panel)
 }
@@ -208,5 +226,85 @@ mod tests {
                 .map(|s| s.points.iter().map(|p| p[0]).collect::<Vec<_>>());
             assert_eq!(limit, Some(vec![0.0, 0.0]), "{}", panel.title);
         }
+    }
+
+    fn zigzag_study() -> MonteCarlo {
+        let file = crate::ship::io::bundled_tanker().unwrap_or_else(|e| panic!("{e}"));
+        let setup = MonteCarloSetup {
+            condition: Condition::Csrs,
+            subject: crate::maneuver::Maneuver::parse("zigzag:20/20")
+                .unwrap_or_else(|e| panic!("{e}"))
+                .into(),
+            samples: 6,
+            spread_percent: 5.0,
+            distribution: Distribution::Normal,
+            groups: MonteCarloSetup::default_groups(),
+            seed: 1,
+        };
+        monte_carlo(&file, &setup, &|_, _| {}, &AtomicBool::new(false))
+            .unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    #[test]
+    fn the_track_panel_has_several_y0_ticks_and_no_text_leaves_the_canvas() {
+        use crate::plot::layout::layout;
+        use crate::plot::scene::{Anchor, Item};
+        let study = zigzag_study();
+        let shown = [
+            Characteristic::TimeToFirstExecute,
+            Characteristic::FirstExecuteToCheck,
+        ];
+        let figure = figure(&study, &shown, "tanker");
+        // The app's plot at 1280 x 800 (about 1280 x 450 px), and the CLI's default.
+        for (width, height) in [(1280, 450), (1800, 700)] {
+            let placed = layout(&figure, width, height);
+            let track = placed.panels[0].rect;
+            let y0_ticks = placed
+                .scene
+                .items
+                .iter()
+                .filter(|item| match item {
+                    Item::Text { text, position, .. } => {
+                        text.parse::<f64>().is_ok()
+                            && position[1] > track.bottom
+                            && position[1] < track.bottom + 30.0
+                            && position[0] >= track.left
+                            && position[0] <= track.right
+                    }
+                    _ => false,
+                })
+                .count();
+            assert!(y0_ticks >= 3, "{y0_ticks} y0 ticks at {width} x {height}");
+            let font = crate::plot::font::font();
+            for item in &placed.scene.items {
+                let Item::Text {
+                    text,
+                    position,
+                    size_px,
+                    anchor,
+                    rotation_deg,
+                    ..
+                } = item
+                else {
+                    continue;
+                };
+                if *rotation_deg != 0.0 {
+                    continue;
+                }
+                let w = font.map_or(0.0, |f| f.text_width(text, *size_px));
+                let (left, right) = match anchor {
+                    Anchor::Start => (position[0], position[0] + w),
+                    Anchor::Middle => (position[0] - 0.5 * w, position[0] + 0.5 * w),
+                    Anchor::End => (position[0] - w, position[0]),
+                };
+                assert!(
+                    left >= 0.0 && right <= f64::from(width),
+                    "{text} from {left} to {right} at {width} x {height}"
+                );
+            }
+        }
+        // The histogram's axis: the symbol and unit whole (its title names it).
+        let texts = layout(&figure, 1280, 450).scene.texts().join("|");
+        assert!(texts.contains("T_b1 (s)"), "{texts}");
     }
 }

@@ -45,6 +45,22 @@ pub(super) fn draw_panel(
             decimals: 0,
         }
     };
+    // Equal scales: one step on both axes (the finer), so that the grid is square and
+    // the narrow axis of a tall track still has several ticks.
+    let (x_ticks, y_ticks) = if panel.equal_scale
+        && panel.x.tick_step.is_none()
+        && panel.y.tick_step.is_none()
+        && panel.x.categories.is_empty()
+        && panel.y.categories.is_empty()
+    {
+        let step = x_ticks.step.min(y_ticks.step);
+        (
+            ticks_every(placed.x_range[0], placed.x_range[1], step, targets.0),
+            ticks_every(placed.y_range[0], placed.y_range[1], step, targets.1),
+        )
+    } else {
+        (x_ticks, y_ticks)
+    };
     // The y tick labels: the categories' names, or the tick values.
     let y_labels: Vec<(f64, String)> = if panel.y.categories.is_empty() {
         y_ticks
@@ -109,6 +125,7 @@ pub(super) fn draw_panel(
         );
     }
 
+    draw_cell_texts(items, panel, placed, m);
     draw_labels(items, panel, placed, m);
     draw_notes(items, &panel.notes, &r, m);
 
@@ -251,7 +268,42 @@ fn draw_arrow(
     }
 }
 
-/// The panel's texts at data points, those inside the frame.
+/// Texts centred in their rectangles, each where it fits inside with a margin.
+fn draw_cell_texts(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
+    let size_px = m.tick_px;
+    for cell in &panel.cell_texts {
+        let [cx, cy] = cell.centre;
+        let [hw, hh] = [0.5 * cell.size[0], 0.5 * cell.size[1]];
+        let a = placed.to_px([cx - hw, cy - hh]);
+        let b = placed.to_px([cx + hw, cy + hh]);
+        let (width_px, height_px) = ((b[0] - a[0]).abs(), (b[1] - a[1]).abs());
+        let margin = 3.0 * m.scale;
+        if text_width(&cell.text, size_px) + 2.0 * margin > width_px
+            || 1.2 * size_px + margin > height_px
+        {
+            continue;
+        }
+        let centre = placed.to_px(cell.centre);
+        let r = &placed.rect;
+        if !(centre[0] >= r.left
+            && centre[0] <= r.right
+            && centre[1] >= r.top
+            && centre[1] <= r.bottom)
+        {
+            continue;
+        }
+        items.push(Item::Text {
+            text: cell.text.clone(),
+            // The baseline a third of the text's size below the middle centres it.
+            position: [centre[0], centre[1] + 0.35 * size_px],
+            size_px,
+            anchor: Anchor::Middle,
+            rotation_deg: 0.0,
+            color: cell.color,
+        });
+    }
+}
+
 /// Texts at data points inside the panel, each kept within its right edge and moved
 /// down a line at a time (a few at most) while it would cover an earlier one.
 fn draw_labels(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
