@@ -178,12 +178,13 @@ fn direct_passes(study: &MonteCarlo, criterion: Criterion) -> usize {
 #[test]
 fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
     // Sigma 6 % of every coefficient: the tactical diameter, 0.889 L inside its limit,
-    // fails in some samples (found with `quadrant montecarlo --trials`); 3 of the 40
-    // drawn ships have no self-propulsion point and are not judged.
+    // fails in some samples (found with `quadrant montecarlo --trials`). Every drawn
+    // ship has a self-propulsion point: the thrust and torque curves are drawn as
+    // curves, 6 % on each.
     let samples = 40;
     let study = trials_study(samples, 6.0, 11);
     let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
-    assert_eq!(failed, 3);
+    assert_eq!(failed, 0);
     let rates = study.pass_rates();
     let rate = rates
         .iter()
@@ -194,7 +195,7 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
         rate.passed,
         direct_passes(&study, Criterion::TacticalDiameter)
     );
-    assert_eq!((rate.passed, rate.judged), (34, 37));
+    assert_eq!((rate.passed, rate.judged), (39, 40));
     let p = rate.probability().unwrap();
     assert!(p > 0.0 && p < 1.0, "P(pass) {p}");
     // Each sample's pass is its margin's sign.
@@ -209,6 +210,13 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
     let initial = &rates[2];
     assert_eq!(initial.criterion, Criterion::InitialTurningReach);
     assert_eq!(initial.probability(), Some(1.0));
+    // Every criterion but the tactical diameter holds in all 40 (docs/trials.md).
+    for rate in rates
+        .iter()
+        .filter(|r| r.criterion != Criterion::TacticalDiameter)
+    {
+        assert_eq!(rate.probability(), Some(1.0), "{}", rate.criterion.name());
+    }
 }
 
 fn quadrant(args: &[&str]) -> (i32, String, String) {

@@ -374,10 +374,10 @@ mod tests {
         for expected in ["-0.34", "-0.20", "0.10"] {
             assert!(big.contains(expected), "{expected}: {big}");
         }
-        // Twenty-five rows in 300 px leave each row too low for its text: none drawn.
+        // Two hundred rows in 800 px leave each row too low for its text: none drawn.
         let mut many = m.clone();
-        many.rows = (0..25).map(|_| m.rows[0].clone()).collect();
-        let small = layout(&figure(&many, "test ship", 25), 1200, 300)
+        many.rows = (0..200).map(|_| m.rows[0].clone()).collect();
+        let small = layout(&figure(&many, "test ship", 200), 1200, 800)
             .scene
             .texts()
             .join("|");
