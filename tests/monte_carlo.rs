@@ -373,7 +373,7 @@ fn the_cli_reports_loops_by_cause_in_the_table_json_and_csv() {
             "--maneuver",
             "zigzag:20/20",
             "--samples",
-            "16",
+            "40",
             "--spread",
             "10",
             "--groups",
@@ -403,16 +403,13 @@ fn the_cli_reports_loops_by_cause_in_the_table_json_and_csv() {
         .unwrap();
     let count = loops["count"].as_u64().unwrap() as usize;
     let completed = json["completed"].as_u64().unwrap() as usize;
-    assert_eq!(json["failed"].as_u64().unwrap() as usize, 16 - completed);
+    assert_eq!(json["failed"].as_u64().unwrap() as usize, 40 - completed);
+    // As docs/studies.md quotes them.
+    assert_eq!((count, completed), (12, 28));
     assert!(
-        table.contains(&format!(
-            "{count} of 16: went into a loop: the helm could not check the swing (P {:.3})",
-            count as f64 / 16.0
-        )),
-        "{table}"
-    );
-    assert!(
-        table.contains(&format!("{completed} of 16 completed")),
+        table.contains(
+            "  28 of 40 completed (P 0.700): the statistics below are of them\n  12 of 40: went into a loop: the helm could not check the swing (P 0.300)\n"
+        ),
         "{table}"
     );
     // The characteristic's count is of the completed samples.

@@ -168,6 +168,13 @@ mod tests {
         );
         // With 13 % it checks the swing at 140 deg: an overshoot of 120 deg, complete.
         file.rudder.A_R_m2 = tanker().rudder.A_R_m2 * 0.13;
-        assert_eq!(completion(&run_of(&file, "zigzag:20/20")), Ok(()));
+        let run = run_of(&file, "zigzag:20/20");
+        assert_eq!(completion(&run), Ok(()));
+        let values = crate::characteristics::Characteristics::of(&run);
+        let overshoot = values.get(crate::characteristics::Characteristic::FirstOvershoot);
+        assert!(
+            overshoot.is_some_and(|o| (o - 120.0).abs() < 0.5),
+            "{overshoot:?}"
+        );
     }
 }

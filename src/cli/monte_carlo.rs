@@ -237,10 +237,10 @@ fn head(study: &MonteCarlo, context: &str) -> String {
     );
     for failure in study.failures() {
         out += &format!(
-            "  {} (P {:.3}); the first: {}\n",
+            "  {} (P {:.3}){}\n",
             failure.sentence(samples),
             study.probability_of(&failure),
-            failure.first
+            failure.first_detail()
         );
     }
     out

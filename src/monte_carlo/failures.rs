@@ -38,9 +38,19 @@ pub struct FailureCount {
 }
 
 impl FailureCount {
-    /// "2 of 200 went into a loop: the helm could not check the swing".
+    /// "2 of 200: went into a loop: the helm could not check the swing".
     pub fn sentence(&self, samples: usize) -> String {
         format!("{} of {samples}: {}", self.count, self.cause)
+    }
+
+    /// "; the first: MESSAGE" where the first sample's message says more than the
+    /// cause, else nothing.
+    pub fn first_detail(&self) -> String {
+        if self.first == self.cause {
+            String::new()
+        } else {
+            format!("; the first: {}", self.first)
+        }
     }
 }
 

@@ -274,10 +274,10 @@ impl MonteCarloView {
         )];
         lines.extend(study.failures().iter().map(|f| {
             format!(
-                "{} (P {:.3}); the first: {}",
+                "{} (P {:.3}){}",
                 f.sentence(samples),
                 study.probability_of(f),
-                f.first
+                f.first_detail()
             )
         }));
         lines

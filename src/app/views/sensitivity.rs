@@ -444,7 +444,7 @@ fn cell_hover(matrix: Arc<Matrix>, runs: Arc<SweepRuns>) -> HoverText {
 /// the limit comes from.
 fn color_key(ui: &mut egui::Ui, matrix: &Matrix) {
     let limit = heat_map::scale_limit(matrix, DEFAULT_ROWS);
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label(format!(
             "E = (dy/y)/(dc/c) from the ±{} % runs:",
             matrix.percent

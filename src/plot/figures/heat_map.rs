@@ -390,4 +390,42 @@ mod tests {
         assert_eq!(format_elasticity(12.345), "12.3");
         assert_eq!(format_elasticity(-0.005), "-0.01");
     }
+
+    #[test]
+    fn the_hover_names_the_cell_its_elasticity_and_both_runs() {
+        use crate::sensitivity::runs::{Perturbed, SweepRuns, SweptCoefficient};
+        let m = matrix();
+        let runs = SweepRuns {
+            ship_name: "test".into(),
+            condition: Condition::Csrs,
+            percent: 10.0,
+            characteristics: m.characteristics.clone(),
+            base: vec![Some(900.0), Some(1200.0)],
+            coefficients: vec![SweptCoefficient {
+                key: "key.k_LR".into(),
+                symbol: "k_LR".into(),
+                group: Group::RudderInteraction,
+                base_value: 5.3,
+                minus: Perturbed {
+                    coefficient_value: 4.77,
+                    outcome: Ok(vec![Some(930.6), Some(1224.0)]),
+                },
+                plus: Perturbed {
+                    coefficient_value: 5.83,
+                    outcome: Ok(vec![Some(869.4), Some(1176.0)]),
+                },
+            }],
+            left_out: Vec::new(),
+        };
+        let point = cell_point(&m, 25, 0, 0);
+        let text = cell_hover(&m, &runs, 25, point).unwrap_or_default();
+        assert_eq!(
+            text,
+            "k_LR x advance\nE = -0.34\nfile value k_LR = 5.3: advance = 900.0000 m\n\
+             -10 %: k_LR = 4.770000, run gives 930.6000 m (+3.40 %)\n\
+             +10 %: k_LR = 5.830000, run gives 869.4000 m (-3.40 %)"
+        );
+        // Outside the cells: no hover of the map's own.
+        assert_eq!(cell_hover(&m, &runs, 25, [0.2, 0.2]), None);
+    }
 }

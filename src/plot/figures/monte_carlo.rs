@@ -148,7 +148,12 @@ fn histogram_panel(study: &MonteCarlo, characteristic: Characteristic) -> Option
         .iter()
         .map(|f| format!("not values: {}", f.sentence(study.samples.len())))
         .collect();
-    panel.legend = LegendPosition::TopRight;
+    // The notes take the top left; a legend beside them would cover them.
+    panel.legend = if panel.notes.is_empty() {
+        LegendPosition::TopRight
+    } else {
+        LegendPosition::Below
+    };
     Some(panel)
 }
 
@@ -176,8 +181,9 @@ pub fn figure(study: &MonteCarlo, characteristics: &[Characteristic], context: &
     let columns = panels.len().min(3);
     Figure::new(
         format!(
-            "Monte Carlo, {} coefficients drawn ({spread}, seed {}): {context}",
+            "Monte Carlo, {} coefficients in {} factors drawn ({spread}, seed {}): {context}",
             study.coefficients.len(),
+            study.factors.len(),
             setup.seed
         ),
         columns,

@@ -270,16 +270,17 @@ fn draw_arrow(
 
 /// Texts centred in their rectangles, each where it fits inside with a margin.
 fn draw_cell_texts(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
-    let size_px = m.tick_px;
+    // A little below the ticks' size: a heat map's rows are often just that high.
+    let size_px = 0.85 * m.tick_px;
     for cell in &panel.cell_texts {
         let [cx, cy] = cell.centre;
         let [hw, hh] = [0.5 * cell.size[0], 0.5 * cell.size[1]];
         let a = placed.to_px([cx - hw, cy - hh]);
         let b = placed.to_px([cx + hw, cy + hh]);
         let (width_px, height_px) = ((b[0] - a[0]).abs(), (b[1] - a[1]).abs());
-        let margin = 3.0 * m.scale;
+        let margin = 2.0 * m.scale;
         if text_width(&cell.text, size_px) + 2.0 * margin > width_px
-            || 1.2 * size_px + margin > height_px
+            || 1.1 * size_px + margin > height_px
         {
             continue;
         }
