@@ -74,7 +74,8 @@ impl MonteCarlo {
                 }),
             }
         }
-        out.sort_by(|a, b| b.count.cmp(&a.count));
+        // Stable: equal counts keep their first sample's order.
+        out.sort_by_key(|f| std::cmp::Reverse(f.count));
         out
     }
 

@@ -19,6 +19,9 @@ use crate::plot::figure::Figure;
 /// The longest a test or screenshot waits for a study.
 const WAIT: Duration = Duration::from_secs(600);
 
+/// What the worker hands back: each finished job of the one key, with its result.
+type Finished<T, E> = Vec<((), Result<Result<T, E>, WorkerFailed>)>;
+
 /// What a poll of the worker found.
 pub enum Arrived<T> {
     Nothing,
@@ -99,7 +102,7 @@ where
         self.accept(done)
     }
 
-    fn accept(&mut self, done: Vec<((), Result<Result<T, E>, WorkerFailed>)>) -> Arrived<T> {
+    fn accept(&mut self, done: Finished<T, E>) -> Arrived<T> {
         let Some(((), outcome)) = done.into_iter().last() else {
             return Arrived::Nothing;
         };
