@@ -254,9 +254,10 @@ impl MonteCarloView {
             ui.add(egui::DragValue::new(&mut self.seed))
                 .labelled_by(label.id);
             let button = ("Run study", "draw the ships and simulate each on all cores");
-            if self.run.run_row(ui, button) {
+            if self.run.run_button(ui, button) {
                 self.start(session, Some(ui.ctx()));
             }
+            self.run.cancel_and_progress(ui);
         });
     }
 

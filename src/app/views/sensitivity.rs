@@ -381,9 +381,10 @@ impl SensitivityView {
             ui.checkbox(&mut self.include_dimensions, "main dimensions")
                 .on_hover_text("also sweep L_pp, B, C_B, the drafts, LCB and k_zz");
             let hover = "re-simulate with each coefficient at -p % and +p %";
-            if self.run.run_row(ui, ("Run sweep", hover)) {
+            if self.run.run_button(ui, ("Run sweep", hover)) {
                 self.start(session, Some(ui.ctx()));
             }
+            self.run.cancel_and_progress(ui);
         });
         ui.horizontal(|ui| {
             let mut chart = self.chart;

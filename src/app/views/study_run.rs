@@ -114,15 +114,18 @@ where
         Arrived::Failed
     }
 
-    /// The run row's button (`label` and its `hover`), and while a study runs its
-    /// Cancel button and progress; true when the button was clicked.
-    pub fn run_row(&self, ui: &mut egui::Ui, button: (&str, &str)) -> bool {
-        let clicked = run_button(ui, button, self.is_running());
-        // After the button, so that its Cancel shows in the same frame.
+    /// The run row's button (`label` and its `hover`), enabled while no study runs;
+    /// true when clicked. Call [`Self::cancel_and_progress`] after starting the study,
+    /// so that its Cancel shows in the same frame.
+    pub fn run_button(&self, ui: &mut egui::Ui, button: (&str, &str)) -> bool {
+        run_button(ui, button, self.is_running())
+    }
+
+    /// While a study runs: its Cancel button (which cancels it) and its progress.
+    pub fn cancel_and_progress(&self, ui: &mut egui::Ui) {
         if cancel_and_progress(ui, self.is_running(), self.worker.progress(())) {
             self.cancel();
         }
-        clicked
     }
 
     /// Shows `figures` from now on.
