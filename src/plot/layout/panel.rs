@@ -45,9 +45,10 @@ pub(super) fn draw_panel(
             decimals: 0,
         }
     };
-    // Equal scales: one step on both axes (the finer), so that the grid is square and
-    // the narrow axis of a tall track still has several ticks.
+    // Equal scales where an axis got fewer than three ticks (the narrow axis of a tall
+    // track): one step on both axes, the finer, so that the grid is square.
     let (x_ticks, y_ticks) = if panel.equal_scale
+        && x_ticks.values.len().min(y_ticks.values.len()) < 3
         && panel.x.tick_step.is_none()
         && panel.y.tick_step.is_none()
         && panel.x.categories.is_empty()
