@@ -262,7 +262,13 @@ mod tests {
         ];
         let figure = figure(&study, &shown, "tanker");
         // The app's plot at 1280 x 800 (about 1280 x 450 px), and the CLI's default.
-        for (width, height) in [(1280, 450), (1800, 700)] {
+        for (width, height) in [
+            (1280, 450),
+            (1800, 700),
+            (1280, 300),
+            (900, 300),
+            (640, 400),
+        ] {
             let placed = layout(&figure, width, height);
             let track = placed.panels[0].rect;
             let y0_ticks = placed
