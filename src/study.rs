@@ -11,10 +11,13 @@
 
 use thiserror::Error;
 
-use crate::characteristics::{Characteristic, Characteristics, characteristics_of};
+use crate::characteristics::{
+    Characteristic, Characteristics, Incomplete, characteristics_of, completion,
+};
 use crate::condition::Condition;
-use crate::maneuver::{FailureCause, Maneuver, ManeuverError, ManeuverRun, RunSetup, simulate};
+use crate::maneuver::{Maneuver, ManeuverError, ManeuverRun, RunSetup, simulate};
 use crate::model::ship::Ship;
+use crate::self_propulsion::SelfPropulsionError;
 use crate::trials::{Criterion, Trial, TrialsError, Verdict, run_trial_set};
 
 /// The thing a study runs on each ship.
@@ -39,16 +42,38 @@ pub enum SubjectError {
     Maneuver(#[from] ManeuverError),
     #[error(transparent)]
     Trials(#[from] TrialsError),
+    /// The maneuver ran but did not complete its definition
+    /// ([`crate::characteristics::completion`]): its characteristics are no values.
+    #[error(transparent)]
+    Incomplete(#[from] Incomplete),
 }
 
 impl SubjectError {
-    /// Why the run failed, by kind, for a study's count of its failed runs.
-    pub fn cause(&self) -> FailureCause {
+    /// The cause in a few words, the same for every run that fails the same way
+    /// whatever its numbers: a study counts its failed runs by it.
+    pub fn cause(&self) -> String {
         match self {
-            SubjectError::Maneuver(e)
-            | SubjectError::Trials(TrialsError::Run { source: e, .. }) => e.cause(),
-            SubjectError::Trials(TrialsError::NoSpeed) => FailureCause::Invalid,
+            SubjectError::Maneuver(e) => maneuver_cause(e).to_owned(),
+            SubjectError::Trials(TrialsError::NoSpeed) => "no test speed".to_owned(),
+            SubjectError::Trials(TrialsError::Run { trial, source }) => {
+                format!("the {trial}: {}", maneuver_cause(source))
+            }
+            SubjectError::Incomplete(incomplete) => incomplete.cause(),
         }
+    }
+}
+
+/// A maneuver's failure in a few words: the self-propulsion point's two ways of
+/// failing by name, the rest by [`ManeuverError::cause`].
+fn maneuver_cause(error: &ManeuverError) -> &'static str {
+    match error {
+        ManeuverError::SelfPropulsion(SelfPropulsionError::NoRate { .. }) => {
+            "no propeller rate balances the resistance"
+        }
+        ManeuverError::SelfPropulsion(SelfPropulsionError::NoSteam { .. }) => {
+            "the turbine cannot deliver the propeller torque"
+        }
+        other => other.cause().name(),
     }
 }
 
@@ -116,6 +141,7 @@ impl StudySubject {
             StudySubject::Maneuver(maneuver) => {
                 let setup = RunSetup::new(ship, condition, maneuver.clone());
                 let run = simulate(ship, &setup)?;
+                completion(&run)?;
                 let values = Characteristics::of(&run);
                 Ok(SubjectRun {
                     values: offered

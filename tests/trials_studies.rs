@@ -219,6 +219,13 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
     let initial = &rates[2];
     assert_eq!(initial.criterion, Criterion::InitialTurningReach);
     assert_eq!(initial.probability(), Some(1.0));
+    // Every criterion but the tactical diameter holds in all 40 (docs/trials.md).
+    for rate in rates
+        .iter()
+        .filter(|r| r.criterion != Criterion::TacticalDiameter)
+    {
+        assert_eq!(rate.probability(), Some(1.0), "{}", rate.criterion.name());
+    }
 }
 
 fn quadrant(args: &[&str]) -> (i32, String, String) {

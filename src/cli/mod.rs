@@ -13,6 +13,7 @@ mod run;
 mod sensitivity;
 mod sensitivity_output;
 mod spp;
+mod study_args;
 mod trials;
 mod validate;
 
