@@ -7,7 +7,9 @@ use common::assert_close;
 use quadrant::condition::Condition;
 use quadrant::maneuver::{Maneuver, ManeuverRun, RunSetup, simulate};
 use quadrant::model::Force3;
-use quadrant::playback::{ActionPoint, Mechanism, force_arrows, instant_at, pivot_point_m};
+use quadrant::playback::{
+    ActionPoint, LargestForces, Mechanism, Significance, force_arrows, instant_at, pivot_point_m,
+};
 
 fn run(spec: &str, duration_s: Option<f64>) -> ManeuverRun {
     let ship = common::tanker();
@@ -19,10 +21,11 @@ fn run(spec: &str, duration_s: Option<f64>) -> ManeuverRun {
 
 fn check_arrows_sum_to_total(run: &ManeuverRun, times_s: &[f64]) {
     let length_m = common::tanker().hull.length_m;
+    let significance = Significance::of_largest(LargestForces::of_history(&run.history));
     for &t in times_s {
         let instant = instant_at(&run.history, t).unwrap_or_else(|| panic!("no instant"));
         assert!((instant.time_s - t).abs() < 1e-9);
-        let arrows = force_arrows(&instant.forces, &Mechanism::ALL, length_m);
+        let arrows = force_arrows(&instant.forces, &Mechanism::ALL, length_m, significance);
         assert_eq!(arrows.len(), 7);
         let (parts, total) = arrows.split_at(6);
         let total = total[0];
@@ -43,17 +46,25 @@ fn check_arrows_sum_to_total(run: &ManeuverRun, times_s: &[f64]) {
         assert!(total.force.y_n >= lo - 1e-6 && total.force.y_n <= hi + 1e-6);
         for arrow in &arrows {
             let f = arrow.force;
+            // A centre only for a side force worth drawing (5 % of the run's largest).
+            let side = f.y_n.abs() >= significance.side_force_n && f.y_n != 0.0;
+            let moment = f.n_n_m.abs() >= significance.moment_n_m && f.n_n_m != 0.0;
             match arrow.point {
                 ActionPoint::OnHull { x_m } => {
+                    assert!(side);
                     assert_eq!(x_m, f.n_n_m / f.y_n);
                     assert!(x_m.abs() <= 0.5 * length_m);
                 }
                 ActionPoint::BeyondHull { x_m, drawn_at_m } => {
+                    assert!(side);
                     assert_eq!(x_m, f.n_n_m / f.y_n);
                     assert_eq!(drawn_at_m, (0.5 * length_m).copysign(x_m));
                 }
-                ActionPoint::Couple => assert!(f.n_n_m.abs() >= 10.0 * length_m * f.y_n.abs()),
-                ActionPoint::AxialOnly => assert!(f.y_n == 0.0 && f.n_n_m == 0.0),
+                ActionPoint::Couple => {
+                    assert!(moment);
+                    assert!(!side || f.n_n_m.abs() >= 10.0 * length_m * f.y_n.abs());
+                }
+                ActionPoint::AxialOnly => assert!(!moment),
             }
         }
         // Resistance acts along the centreline only.
@@ -69,7 +80,8 @@ fn zigzag_arrows_add_up_to_the_total_at_their_centres_of_action() {
     // At t = 120 s the helm is hard over and the rudder pushes the stern: its side
     // force acts abaft midship, about L/2 aft.
     let instant = instant_at(&run.history, 120.0).unwrap_or_else(|| panic!("no instant"));
-    let rudder = force_arrows(&instant.forces, &[Mechanism::Rudder], 290.0)[0];
+    let significance = Significance::of_largest(LargestForces::of_history(&run.history));
+    let rudder = force_arrows(&instant.forces, &[Mechanism::Rudder], 290.0, significance)[0];
     let x = rudder.point.x_m().unwrap_or(f64::NAN);
     assert!(x < -130.0 && x > -160.0, "rudder acts at {x} m");
 }

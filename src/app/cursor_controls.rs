@@ -70,17 +70,22 @@ pub fn transport(ui: &mut egui::Ui, cursor: &mut TimeCursor, duration_s: f64) {
         {
             cursor.step(1.0, duration_s);
         }
-        egui::ComboBox::new("playback speed", "speed")
+        // Each label before its own control, the groups apart: egui's label after a
+        // combo box reads as the scrubber's.
+        ui.separator();
+        let speed = ui.label("speed").id;
+        egui::ComboBox::from_id_salt("playback speed")
             .selected_text(format!("x{}", cursor.speed))
             .show_ui(ui, |ui| {
                 for speed in SPEEDS {
                     ui.selectable_value(&mut cursor.speed, speed, format!("x{speed}"));
                 }
-            });
-        ui.add(
-            egui::Slider::new(&mut cursor.time_s, 0.0..=duration_s.max(0.0))
-                .text("t (s)")
-                .fixed_decimals(1),
-        );
+            })
+            .response
+            .labelled_by(speed);
+        ui.separator();
+        let time = ui.label("t (s)").id;
+        ui.add(egui::Slider::new(&mut cursor.time_s, 0.0..=duration_s.max(0.0)).fixed_decimals(1))
+            .labelled_by(time);
     });
 }

@@ -1,6 +1,7 @@
-//! The status bar: the simulated time, the frame time beside the time of the UI pass
-//! alone, a spinner while simulating, any problem with the edited values, and the
-//! last file operation's outcome.
+//! The status bar: what the view in front shows (the simulated time of the side
+//! panel's run, the Live session's time, ...), the frame time beside the time of the
+//! UI pass alone, a spinner while simulating, any problem with the edited values, and
+//! the last file operation's outcome.
 
 use std::time::Instant;
 
@@ -41,13 +42,10 @@ impl StatusBar {
         self.ui_ms = started.elapsed().as_secs_f32() * 1e3;
     }
 
-    pub fn ui(&self, ui: &mut egui::Ui, session: &Session, message: Option<&str>) {
+    /// `subject`: the view in front's own line ([`crate::app::views::AppView::status`]).
+    pub fn ui(&self, ui: &mut egui::Ui, session: &Session, subject: &str, message: Option<&str>) {
         ui.horizontal(|ui| {
-            let simulated = session
-                .current
-                .as_ref()
-                .map_or(0.0, |r| r.history.duration_s());
-            ui.label(format!("simulated {simulated:.1} s"));
+            ui.label(subject);
             ui.separator();
             match self.frame_interval_ms {
                 Some(frame) => ui.label(format!("frame {frame:.1} ms (UI {:.1} ms)", self.ui_ms)),

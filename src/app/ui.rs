@@ -375,9 +375,12 @@ impl eframe::App for QuadrantApp {
         egui::Panel::top("tabs")
             .frame(side)
             .show(ui, |ui| self.tabs(ui));
+        let view = self.views.get_mut(self.view);
+        view.before_layout(ui, &self.session);
+        let subject = view.status(&self.session);
         egui::Panel::bottom("status").frame(side).show(ui, |ui| {
             self.status_bar
-                .ui(ui, &self.session, self.message.as_deref())
+                .ui(ui, &self.session, &subject, self.message.as_deref())
         });
         egui::CentralPanel::default()
             .frame(central)

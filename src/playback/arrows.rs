@@ -4,7 +4,7 @@
 
 use crate::model::Force3;
 
-use super::centre_of_action::{ActionPoint, centre_of_action};
+use super::centre_of_action::{ActionPoint, Significance, centre_of_action};
 use super::instant::MechanismForces;
 use super::mechanism::Mechanism;
 
@@ -17,16 +17,21 @@ pub struct ForceArrow {
 }
 
 impl ForceArrow {
-    pub fn new(mechanism: Option<Mechanism>, force: Force3, length_m: f64) -> Self {
+    pub fn new(
+        mechanism: Option<Mechanism>,
+        force: Force3,
+        length_m: f64,
+        significance: Significance,
+    ) -> Self {
         Self {
             mechanism,
             force,
-            point: centre_of_action(force, length_m),
+            point: centre_of_action(force, length_m, significance),
         }
     }
 
     /// The moment about midship that the arrow stands for: Y at its true centre of
-    /// action, or the couple N where it has none.
+    /// action, or N itself where it has none (a couple, or too small to draw).
     pub fn moment_about_midship_n_m(&self) -> f64 {
         match self.point.x_m() {
             Some(x_m) => x_m * self.force.y_n,
@@ -54,17 +59,24 @@ impl ForceArrow {
 }
 
 /// The arrows of the mechanisms in `shown` (in the order of [`Mechanism::ALL`]) and
-/// last the total of all six, on a hull of length `length_m`.
+/// last the total of all six, on a hull of length `length_m`, each centre of action
+/// by `significance`.
 pub fn force_arrows(
     forces: &MechanismForces,
     shown: &[Mechanism],
     length_m: f64,
+    significance: Significance,
 ) -> Vec<ForceArrow> {
     let mut arrows: Vec<ForceArrow> = Mechanism::ALL
         .into_iter()
         .filter(|m| shown.contains(m))
-        .map(|m| ForceArrow::new(Some(m), forces.get(m), length_m))
+        .map(|m| ForceArrow::new(Some(m), forces.get(m), length_m, significance))
         .collect();
-    arrows.push(ForceArrow::new(None, forces.total(), length_m));
+    arrows.push(ForceArrow::new(
+        None,
+        forces.total(),
+        length_m,
+        significance,
+    ));
     arrows
 }

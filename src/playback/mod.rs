@@ -11,7 +11,7 @@ pub mod pivot;
 pub mod readout;
 
 pub use arrows::{ForceArrow, force_arrows};
-pub use centre_of_action::{ActionPoint, centre_of_action};
+pub use centre_of_action::{ActionPoint, LargestForces, Significance, centre_of_action};
 pub use instant::{Instant, MechanismForces, instant_at};
 pub use mechanism::Mechanism;
 pub use pivot::{PIVOT_MIN_YAW_RATE_RAD_S, pivot_point_m};

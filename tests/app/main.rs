@@ -18,6 +18,7 @@ use quadrant::characteristics::{Characteristic, Characteristics};
 
 #[path = "../common/app_harness.rs"]
 mod app_harness;
+mod labels;
 mod live;
 mod studies;
 use app_harness::{click_at, harness};

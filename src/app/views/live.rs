@@ -63,15 +63,21 @@ impl Default for LiveView {
     }
 }
 
-/// Degrees with the side: "12.5 port", "20.0 stbd" (positive to port).
-fn side(deg: f64) -> String {
-    if deg.abs() < 0.05 {
-        "0.0".to_owned()
-    } else if deg > 0.0 {
-        format!("{deg:.1} port")
+/// A value with its unit and side: "12.5 deg port", "7.3 deg/min stbd" (positive to
+/// port).
+fn side_with(value: f64, unit: &str) -> String {
+    if value.abs() < 0.05 {
+        format!("0.0 {unit}")
+    } else if value > 0.0 {
+        format!("{value:.1} {unit} port")
     } else {
-        format!("{:.1} stbd", -deg)
+        format!("{:.1} {unit} stbd", -value)
     }
+}
+
+/// Degrees with the side.
+fn side_deg(deg: f64) -> String {
+    side_with(deg, "deg")
 }
 
 impl LiveView {
@@ -168,28 +174,39 @@ impl LiveView {
                 if ui.button(label).on_hover_text("space").clicked() {
                     run.paused = !run.paused;
                 }
-                egui::ComboBox::new("live warp", "warp")
+                ui.separator();
+                // Each label before its own control, the groups apart: a label after
+                // a control reads as the next one's.
+                let label = ui.label("warp").id;
+                egui::ComboBox::from_id_salt("live warp")
                     .selected_text(format!("x{}", run.warp))
                     .show_ui(ui, |ui| {
                         for warp in WARPS {
                             ui.selectable_value(&mut run.warp, warp, format!("x{warp}"));
                         }
-                    });
+                    })
+                    .response
+                    .labelled_by(label);
             }
-            ui.add(
-                egui::Slider::new(&mut self.horizon_s, 30.0..=900.0)
-                    .text("prediction (s)")
-                    .fixed_decimals(0),
-            );
+            ui.separator();
+            let label = ui.label("prediction (s)").id;
+            ui.add(egui::Slider::new(&mut self.horizon_s, 30.0..=900.0).fixed_decimals(0))
+                .labelled_by(label);
+            ui.separator();
             ui.checkbox(&mut self.options.head_up, "head-up");
-            egui::ComboBox::new("live range", "range")
+            ui.separator();
+            let label = ui.label("range").id;
+            egui::ComboBox::from_id_salt("live range")
                 .selected_text(format!("{:.1} km", self.options.range_m / 1000.0))
                 .show_ui(ui, |ui| {
                     for range in RANGES_M {
                         let text = format!("{:.1} km", range / 1000.0);
                         ui.selectable_value(&mut self.options.range_m, range, text);
                     }
-                });
+                })
+                .response
+                .labelled_by(label);
+            ui.separator();
             if ui.button("Save orders…").clicked() {
                 self.save(session);
             }
@@ -198,7 +215,8 @@ impl LiveView {
             for mechanism in Mechanism::ALL {
                 ui.checkbox(&mut self.shown[mechanism.index()], mechanism.title());
             }
-            ui.checkbox(&mut self.options.nondimensional, "coefficients");
+            ui.checkbox(&mut self.options.nondimensional, "coefficients")
+                .on_hover_text("X', Y', N' on the approach speed instead of MN");
         });
     }
 
@@ -242,29 +260,39 @@ impl LiveView {
         let now = run.present();
         let s = now.state;
         let heading = rad_to_deg(s.psi_rad).rem_euclid(360.0);
-        ui.horizontal_wrapped(|ui| {
-            ui.monospace(format!("t {:.0} s", now.time_s));
-            ui.separator();
-            ui.monospace(format!(
-                "rudder ordered {} / executed {} deg",
-                side(run.ordered_helm_deg()),
-                side(rad_to_deg(now.rudder_angle_rad))
-            ));
-            ui.separator();
-            ui.monospace(format!("{:.1} rpm", rps_to_rpm(s.shaft_rate_rps)));
-            ui.separator();
-            ui.monospace(format!("{:.2} kn", m_s_to_knots(s.speed_m_s())));
-            ui.separator();
-            ui.monospace(format!("heading {heading:05.1} deg"));
-            ui.separator();
+        // Whole fields wrap, never a field inside: "rate of turn 7.3 deg/min stbd"
+        // stays on one line.
+        let fields = [
+            format!("t {:.0} s", now.time_s),
+            format!(
+                "rudder ordered {} / executed {}",
+                side_deg(run.ordered_helm_deg()),
+                side_deg(rad_to_deg(now.rudder_angle_rad))
+            ),
+            format!("{:.1} rpm", rps_to_rpm(s.shaft_rate_rps)),
+            format!("{:.2} kn", m_s_to_knots(s.speed_m_s())),
+            format!("heading {heading:05.1} deg"),
             // Rate of turn in the bridge's unit; positive r turns to starboard.
-            let rot = rad_to_deg(s.r_rad_s) * 60.0;
-            ui.monospace(format!("rate of turn {} deg/min", side(-rot)));
-            ui.separator();
-            ui.monospace(format!("drift {:.1} deg", rad_to_deg(s.drift_angle_rad())));
-            ui.separator();
-            let engine = run.notch().map_or("as approached", Notch::name);
-            ui.monospace(format!("engine {engine}"));
+            format!(
+                "rate of turn {}",
+                side_with(-rad_to_deg(s.r_rad_s) * 60.0, "deg/min")
+            ),
+            format!("drift {:.1} deg", rad_to_deg(s.drift_angle_rad())),
+            format!(
+                "engine {}",
+                run.notch().map_or("as approached", Notch::name)
+            ),
+        ];
+        ui.horizontal_wrapped(|ui| {
+            for (i, field) in fields.into_iter().enumerate() {
+                if i > 0 {
+                    ui.separator();
+                }
+                ui.add(
+                    egui::Label::new(egui::RichText::new(field).monospace())
+                        .wrap_mode(egui::TextWrapMode::Extend),
+                );
+            }
         });
     }
 
@@ -344,9 +372,12 @@ impl AppView for LiveView {
         "Live"
     }
 
-    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
+    /// Starts the session, takes the keys' orders and moves the clock on by the
+    /// frame's time, before the window is laid out: the status bar then shows the
+    /// instant the view draws.
+    fn before_layout(&mut self, ui: &egui::Ui, session: &Session) {
         if self.run.is_none() && self.message.is_none() {
-            self.start(ctx.session);
+            self.start(session);
         }
         self.keys(ui);
         if let Some(run) = self.run.as_mut()
@@ -359,6 +390,9 @@ impl AppView for LiveView {
             }
             ui.ctx().request_repaint();
         }
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>) {
         self.controls(ui, ctx.session);
         self.bridge(ui);
         self.indicators(ui);
@@ -381,6 +415,15 @@ impl AppView for LiveView {
 
     fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
         self.plot.to_screen(panel, data)
+    }
+
+    /// The conned session's own time, not the side panel's run.
+    fn status(&self, _session: &Session) -> String {
+        match &self.run {
+            Some(run) if run.paused => format!("live session t = {:.0} s, paused", run.time_s()),
+            Some(run) => format!("live session t = {:.0} s, x{}", run.time_s(), run.warp),
+            None => "no live session".to_owned(),
+        }
     }
 
     fn fit(&mut self) {

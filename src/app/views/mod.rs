@@ -115,6 +115,10 @@ pub trait AppView {
     /// The tab's text.
     fn title(&self) -> &'static str;
 
+    /// Work on the view's own clock before the window is laid out (the Live session
+    /// moves on here), so that the status bar and the view show the same instant.
+    fn before_layout(&mut self, _ui: &egui::Ui, _session: &Session) {}
+
     /// Draws the view in all the space `ui` has.
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>);
 
@@ -148,6 +152,16 @@ pub trait AppView {
 
     /// For `--screenshot`: starts the view's study if it has one and shows nothing yet.
     fn start_for_screenshot(&mut self, _session: &Session, _ctx: &egui::Context) {}
+
+    /// What the status bar says of this view's subject: by default the length of the
+    /// side panel's run, which most views show.
+    fn status(&self, session: &Session) -> String {
+        let simulated = session
+            .current
+            .as_ref()
+            .map_or(0.0, |r| r.history.duration_s());
+        format!("simulated {simulated:.1} s")
+    }
 }
 
 /// One of each view.

@@ -36,6 +36,8 @@ pub struct PlaybackView {
     built: Option<(BuildKey, Arc<Vec<Figure>>)>,
     /// Counts the builds, as the plot's redraw revision.
     builds: u64,
+    /// Where the plot was last shown, in points, and the pixels per point then.
+    plot_shown_at: Option<(egui::Rect, f32)>,
 }
 
 impl Default for PlaybackView {
@@ -47,6 +49,7 @@ impl Default for PlaybackView {
             nondimensional: false,
             built: None,
             builds: 0,
+            plot_shown_at: None,
         }
     }
 }
@@ -56,6 +59,12 @@ impl PlaybackView {
     /// last shown (for tests that click the plot).
     pub fn to_screen(&self, panel: usize, data: [f64; 2]) -> Option<egui::Pos2> {
         self.plot.to_screen(panel, data)
+    }
+
+    /// Where the plot was last shown (points) and the pixels per point: the figures
+    /// were laid out at that size (for tests that check what fits).
+    pub fn plot_shown_at(&self) -> Option<(egui::Rect, f32)> {
+        self.plot_shown_at
     }
 
     fn options(&self) -> PlaybackOptions {
@@ -76,7 +85,7 @@ impl PlaybackView {
                 ui.checkbox(&mut self.shown[mechanism.index()], mechanism.title());
             }
             ui.checkbox(&mut self.nondimensional, "coefficients")
-                .on_hover_text("X', Y', N' on the approach speed instead of kN");
+                .on_hover_text("X', Y', N' on the approach speed instead of MN, in the legend, the scale bar and the time plots");
         });
     }
 }
@@ -95,6 +104,7 @@ impl AppView for PlaybackView {
         self.time_s = ctx.cursor.time_s;
         let shown = self.figures(ctx.session);
         self.plot.moving = ctx.cursor.playing;
+        self.plot_shown_at = Some((ui.available_rect_before_wrap(), ui.ctx().pixels_per_point()));
         if let Some((panel, [time_s, _])) =
             self.plot
                 .show_indexed(ui, ctx.render_state, &shown, self.builds)

@@ -20,7 +20,7 @@ const COMPONENTS: [(&str, &str, Pick); 3] = [
 ];
 
 /// The six mechanisms' series and the total of one component of a history.
-pub fn component_series(history: &History, pick: Pick) -> Vec<Series> {
+pub fn component_series(history: &History, pick: impl Fn(Force3) -> f64) -> Vec<Series> {
     let forces: Vec<(f64, MechanismForces)> = history
         .samples
         .iter()

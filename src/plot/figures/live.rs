@@ -7,7 +7,7 @@
 use glam::{DAffine2, DVec2};
 
 use crate::live::LiveRun;
-use crate::playback::{Instant, Mechanism};
+use crate::playback::{Instant, LargestForces, Mechanism};
 use crate::plot::figure::{Arrow, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::figures::HullOutline;
 use crate::plot::figures::playback::forces::{ForceScale, ForceUnits};
@@ -174,7 +174,7 @@ fn hull_panel(
     let units = if options.nondimensional {
         ForceUnits::nondimensional(ship_data, live.approach_speed_m_s())
     } else {
-        ForceUnits::Kilonewton
+        ForceUnits::Meganewton
     };
     let frame = view * ship::frame_of(&instant.state);
     let outline = HullOutline::of_ship(ship_data);
@@ -198,13 +198,8 @@ fn hull_panel(
 /// drawn [`LONGEST_ARROW_LENGTHS`] L long.
 pub fn session_scale(live: &LiveRun, prediction: &History) -> ForceScale {
     let longest = LONGEST_ARROW_LENGTHS * live.ship().hull.length_m;
-    let a = ForceScale::for_run(live.wake(), longest);
-    let b = ForceScale::for_run(prediction, longest);
-    if a.metres_per_newton <= b.metres_per_newton {
-        a
-    } else {
-        b
-    }
+    let largest = LargestForces::of_history(live.wake()).max(LargestForces::of_history(prediction));
+    ForceScale::for_largest(largest, longest)
 }
 
 /// The live picture: chart and hull, side by side.

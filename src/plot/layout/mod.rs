@@ -9,6 +9,7 @@ use super::font::font;
 use super::scene::{Anchor, Item, Scene};
 use super::ticks::fit_range;
 
+mod labels;
 mod panel;
 use panel::{draw_legend, draw_panel, legend_size};
 

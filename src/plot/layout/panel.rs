@@ -109,7 +109,7 @@ pub(super) fn draw_panel(
         );
     }
 
-    draw_labels(items, panel, placed, m);
+    super::labels::draw_labels(items, panel, placed, m);
     draw_notes(items, &panel.notes, &r, m);
 
     // Frame, tick marks and labels.
@@ -233,7 +233,9 @@ fn draw_arrow(
         return;
     }
     let direction = [(b[0] - a[0]) / length, (b[1] - a[1]) / length];
-    let head = (10.0 * s).min(0.5 * length);
+    // Half the arrow at most, but never under 7 px (the whole arrow, if shorter):
+    // a short force's sense still reads.
+    let head = (10.0 * s).min((0.5 * length).max((7.0 * s).min(length)));
     let base = [b[0] - direction[0] * head, b[1] - direction[1] * head];
     let normal = [-direction[1] * 0.4 * head, direction[0] * 0.4 * head];
     stroke_clipped(items, &[a, base], &placed.rect, style, s);
@@ -251,52 +253,9 @@ fn draw_arrow(
     }
 }
 
-/// The panel's texts at data points, those inside the frame.
-/// Texts at data points inside the panel, each kept within its right edge and moved
-/// down a line at a time (a few at most) while it would cover an earlier one.
-fn draw_labels(items: &mut Vec<Item>, panel: &Panel, placed: &PanelLayout, m: &Metrics) {
-    const MAX_NUDGES: usize = 4;
-    let r = placed.rect;
-    let line = 1.35 * m.tick_px;
-    let mut taken: Vec<Rect> = Vec::new();
-    for label in &panel.labels {
-        let at = placed.to_px(label.at);
-        if !(at[0] >= r.left && at[0] <= r.right && at[1] >= r.top && at[1] <= r.bottom) {
-            continue;
-        }
-        let width = text_width(&label.text, m.tick_px);
-        let left = at[0].min(r.right - width - 4.0 * m.scale).max(r.left);
-        let box_at = |baseline: f64| Rect {
-            left,
-            top: baseline - m.tick_px,
-            right: left + width,
-            bottom: baseline + 0.3 * m.tick_px,
-        };
-        let overlaps = |b: &Rect| {
-            taken.iter().any(|t| {
-                b.left < t.right && t.left < b.right && b.top < t.bottom && t.top < b.bottom
-            })
-        };
-        let mut baseline = at[1];
-        for _ in 0..MAX_NUDGES {
-            if !overlaps(&box_at(baseline)) {
-                break;
-            }
-            baseline += line;
-        }
-        taken.push(box_at(baseline));
-        text(
-            items,
-            &label.text,
-            [left, baseline],
-            m.tick_px,
-            Anchor::Start,
-            0.0,
-        );
-    }
-}
-
-/// Lines of text on a translucent white box at the top left of the panel.
+/// Lines of text on a translucent white box at the top left of the panel: one column
+/// while they fit the panel's height, else as many columns of whole lines as it takes
+/// (the playback's readout in a short panel).
 fn draw_notes(items: &mut Vec<Item>, notes: &[String], r: &Rect, m: &Metrics) {
     if notes.is_empty() {
         return;
@@ -304,32 +263,35 @@ fn draw_notes(items: &mut Vec<Item>, notes: &[String], r: &Rect, m: &Metrics) {
     let s = m.scale;
     let row = 1.35 * m.tick_px;
     let pad = 6.0 * s;
-    let widest = notes
-        .iter()
-        .map(|n| text_width(n, m.tick_px))
-        .fold(0.0, f64::max);
+    let gap = 1.2 * m.tick_px;
     let (left, top) = (r.left + pad, r.top + pad);
+    let rows_fit = ((r.height() - 3.0 * pad) / row).floor().max(1.0) as usize;
+    let rows = rows_fit.min(notes.len());
+    let columns: Vec<&[String]> = notes.chunks(rows).collect();
+    let widths: Vec<f64> = columns
+        .iter()
+        .map(|c| {
+            c.iter()
+                .map(|n| text_width(n, m.tick_px))
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    let total = widths.iter().sum::<f64>() + gap * (widths.len() - 1) as f64;
     let (right, bottom) = (
-        (left + 2.0 * pad + widest).min(r.right),
-        (top + 2.0 * pad + row * notes.len() as f64).min(r.bottom),
+        (left + 2.0 * pad + total).min(r.right),
+        (top + 2.0 * pad + row * rows as f64).min(r.bottom),
     );
     items.push(Item::Fill {
         points: vec![[left, top], [right, top], [right, bottom], [left, bottom]],
         color: Color::WHITE.with_alpha(215),
     });
-    for (i, note) in notes.iter().enumerate() {
-        let baseline = top + pad + row * (i as f64 + 0.8);
-        if baseline > r.bottom {
-            break;
+    let mut x = left + pad;
+    for (column, width) in columns.iter().zip(&widths) {
+        for (i, note) in column.iter().enumerate() {
+            let baseline = top + pad + row * (i as f64 + 0.8);
+            text(items, note, [x, baseline], m.tick_px, Anchor::Start, 0.0);
         }
-        text(
-            items,
-            note,
-            [left + pad, baseline],
-            m.tick_px,
-            Anchor::Start,
-            0.0,
-        );
+        x += width + gap;
     }
 }
 

@@ -66,6 +66,19 @@ fn text_position(layout: &Layout, wanted: &str) -> Option<[f64; 2]> {
     })
 }
 
+/// The box [left, top, right, bottom] of the scene's text `wanted`.
+fn text_box(layout: &Layout, wanted: &str) -> Option<[f64; 4]> {
+    let m = Metrics::new(1200.0, 800.0, None);
+    let at = text_position(layout, wanted)?;
+    let width = text_width(wanted, m.tick_px);
+    Some([
+        at[0],
+        at[1] - m.tick_px,
+        at[0] + width,
+        at[1] + 0.3 * m.tick_px,
+    ])
+}
+
 #[test]
 fn labels_stay_inside_the_panel_and_do_not_cover_each_other() {
     let mut figure = sine_figure();
@@ -78,16 +91,51 @@ fn labels_stay_inside_the_panel_and_do_not_cover_each_other() {
         });
     }
     let placed = layout(&figure, 1200, 800);
+    let r = placed.panels[0].rect;
+    let first = text_box(&placed, "first label at the edge").unwrap();
+    let second = text_box(&placed, "second label at the edge").unwrap();
+    for b in [first, second] {
+        assert!(b[0] >= r.left && b[2] <= r.right && b[1] >= r.top && b[3] <= r.bottom);
+    }
+    let apart = first[2] <= second[0]
+        || second[2] <= first[0]
+        || first[3] <= second[1]
+        || second[3] <= first[1];
+    assert!(apart, "{first:?} and {second:?} overlap");
+}
+
+#[test]
+fn a_label_on_a_shape_goes_beside_it_with_a_leader() {
+    let mut figure = sine_figure();
+    let panel = &mut figure.panels[0];
+    // A square around (50, 0) and a label at its centre (a marker's name).
+    let square = vec![[40.0, -0.3], [60.0, -0.3], [60.0, 0.3], [40.0, 0.3]];
+    panel.shapes.push(crate::plot::figure::Shape {
+        points: square,
+        fill: Color::series(1),
+        outline: None,
+    });
+    panel.labels.push(Label {
+        at: [50.0, 0.0],
+        text: "pivot point 120 m".into(),
+    });
+    let placed = layout(&figure, 1200, 800);
     let p = placed.panels[0];
-    let first = text_position(&placed, "first label at the edge").unwrap();
-    let second = text_position(&placed, "second label at the edge").unwrap();
-    let m = Metrics::new(1200.0, 800.0, None);
-    let width = text_width("second label at the edge", m.tick_px);
-    // Moved left so as to end inside the frame, and the second a line lower.
-    assert!(first[0] + text_width("first label at the edge", m.tick_px) <= p.rect.right);
-    assert!(second[0] + width <= p.rect.right);
-    assert!(first[0] < p.to_px([99.0, 0.0])[0]);
-    assert!((second[1] - first[1] - 1.35 * m.tick_px).abs() < 1e-9);
+    let [left, top, right, bottom] = text_box(&placed, "pivot point 120 m").unwrap();
+    let [sx0, sy0] = p.to_px([40.0, 0.3]);
+    let [sx1, sy1] = p.to_px([60.0, -0.3]);
+    let clear = right <= sx0 || left >= sx1 || bottom <= sy0 || top >= sy1;
+    assert!(
+        clear,
+        "label {left}-{right}, {top}-{bottom} over the square"
+    );
+    // A thin line from the point to the label.
+    let anchor = p.to_px([50.0, 0.0]);
+    let leader = placed.scene.items.iter().any(|i| match i {
+        Item::Stroke { points, .. } => points.len() == 2 && points[0] == anchor,
+        _ => false,
+    });
+    assert!(leader, "no leader line from {anchor:?}");
 }
 
 #[test]
@@ -103,4 +151,36 @@ fn a_legend_below_takes_room_under_the_panel_instead_of_covering_it() {
     let axis_label = text_position(&below, "t (s)").unwrap();
     assert!(legend[1] > axis_label[1]);
     assert!(legend[0] > r_below.left && legend[0] < r_below.left + 100.0);
+}
+
+#[test]
+fn notes_too_many_for_the_panels_height_flow_into_columns_of_whole_lines() {
+    let mut figure = sine_figure();
+    let notes: Vec<String> = (0..9).map(|i| format!("field{i} = {i}.0 units")).collect();
+    figure.panels[0].notes = notes.clone();
+    // 1200 x 200 at the reference text size: room for two lines in the panel.
+    let placed = layout_scaled(&figure, 1200, 200, Some(1.0));
+    let r = placed.panels[0].rect;
+    let m = Metrics::new(1200.0, 200.0, Some(1.0));
+    let mut columns = Vec::new();
+    for note in &notes {
+        let at = text_position(&placed, note).unwrap_or_else(|| panic!("{note} not drawn"));
+        let width = text_width(note, m.tick_px);
+        assert!(at[0] >= r.left && at[0] + width <= r.right, "{note}");
+        assert!(
+            at[1] - m.tick_px >= r.top && at[1] <= r.bottom,
+            "{note} at {at:?} in {r:?}"
+        );
+        if !columns.contains(&at[0].to_bits()) {
+            columns.push(at[0].to_bits());
+        }
+    }
+    assert!(columns.len() >= 2, "one column in a short panel");
+    // Tall enough: one column.
+    let tall = layout_scaled(&figure, 1200, 800, Some(1.0));
+    let lefts: Vec<f64> = notes
+        .iter()
+        .filter_map(|n| text_position(&tall, n).map(|p| p[0]))
+        .collect();
+    assert!(lefts.iter().all(|l| *l == lefts[0]));
 }

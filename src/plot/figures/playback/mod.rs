@@ -44,6 +44,15 @@ impl PlaybackOptions {
             nondimensional: false,
         }
     }
+
+    /// The units of the legend, the scale bar and the time plots.
+    pub fn units(&self, ship: &Ship, run: &LabelledRun) -> ForceUnits {
+        if self.nondimensional {
+            ForceUnits::nondimensional(ship, run.run.setup.approach_speed_m_s)
+        } else {
+            ForceUnits::Meganewton
+        }
+    }
 }
 
 /// The points of a history up to `time_s`, ending at the interpolated instant.
@@ -68,11 +77,7 @@ fn ship_panel(
 ) -> Panel {
     let length_m = ship.hull.length_m;
     let outline = HullOutline::of_ship(ship);
-    let units = if options.nondimensional {
-        ForceUnits::nondimensional(ship, run.run.setup.approach_speed_m_s)
-    } else {
-        ForceUnits::Kilonewton
-    };
+    let units = options.units(ship, run);
     let centre = [instant.state.y0_m, instant.state.x0_m];
     let half = VIEW_HALF_LENGTHS * length_m;
     let mut panel = Panel::new(
@@ -153,9 +158,15 @@ fn overview_panel(run: &LabelledRun, instant: &Instant) -> Panel {
     panel
 }
 
-/// Y and N of the shown mechanisms and the total against time, with the cursor.
-fn time_panels(run: &LabelledRun, options: &PlaybackOptions, time_s: f64) -> [Panel; 2] {
-    let make = |title: &str, label: &str, pick: force_history::Pick| {
+/// Y and N of the shown mechanisms and the total against time, with the cursor, in
+/// the units of the ship panel's legend.
+fn time_panels(
+    run: &LabelledRun,
+    options: &PlaybackOptions,
+    units: ForceUnits,
+    time_s: f64,
+) -> [Panel; 2] {
+    let make = |title: &str, label: &str, pick: &dyn Fn(crate::model::Force3) -> f64| {
         let mut panel = Panel::new(title, Axis::new("t (s)"), Axis::new(label));
         panel.legend = LegendPosition::None;
         panel.reference_lines.push((0.0, style::reference()));
@@ -170,9 +181,10 @@ fn time_panels(run: &LabelledRun, options: &PlaybackOptions, time_s: f64) -> [Pa
         }
         panel
     };
+    let [y_label, n_label] = units.axis_labels();
     [
-        make("Side force", "Y (MN)", |f| f.y_n * 1e-6),
-        make("Yaw moment", "N (MN m)", |f| f.n_n_m * 1e-6),
+        make("Side force", y_label, &|f| units.force(f.y_n)),
+        make("Yaw moment", n_label, &|f| units.moment(f.n_n_m)),
     ]
 }
 
@@ -192,7 +204,8 @@ pub fn figures(
         1,
         vec![ship_panel(ship, run, ghost, &instant, options)],
     );
-    let [side, moment] = time_panels(run, options, instant.time_s);
+    let units = options.units(ship, run);
+    let [side, moment] = time_panels(run, options, units, instant.time_s);
     let right = Figure::new(
         String::new(),
         1,

@@ -8,7 +8,7 @@ use glam::DAffine2;
 use super::forces::{self, ForceScale, ForceUnits};
 use super::ship;
 use crate::model::ship::Ship;
-use crate::playback::{Instant, Mechanism, force_arrows};
+use crate::playback::{ForceArrow, Instant, Mechanism, force_arrows};
 use crate::plot::figure::{Panel, Series};
 
 /// How the forces are drawn.
@@ -38,7 +38,12 @@ pub fn draw_on_ship(
     let (velocity, speed) = ship::velocity_arrow(&instant.state, frame);
     panel.arrows.push(velocity);
     panel.labels.push(speed);
-    let arrows = force_arrows(&instant.forces, picture.shown, length_m);
+    let arrows = force_arrows(
+        &instant.forces,
+        picture.shown,
+        length_m,
+        picture.scale.significance(),
+    );
     let drawing = forces::draw_arrows(&arrows, frame, picture.scale, length_m, picture.units);
     panel.arrows.extend(drawing.arrows);
     panel.series.extend(drawing.series);
@@ -52,12 +57,27 @@ pub fn draw_on_ship(
         picture.scale_bar_at,
         picture.units,
     ));
-    // The legend: each arrow's colour with its X, Y, N (no points: nothing drawn).
-    for arrow in &arrows {
+    legend(panel, &arrows, picture);
+}
+
+/// The legend: each arrow's colour with its X, Y, N (no points: nothing drawn), and a
+/// line for each hidden mechanism, so that the legend keeps its height and the ship
+/// panel its scale whatever is hidden.
+fn legend(panel: &mut Panel, arrows: &[ForceArrow], picture: &ForcePicture<'_>) {
+    let mut drawn = arrows.iter().peekable();
+    for mechanism in Mechanism::ALL.into_iter().map(Some).chain([None]) {
+        let label = match drawn.next_if(|a| a.mechanism == mechanism) {
+            Some(arrow) => format!("{}: {}", arrow.title(), picture.units.write(arrow.force)),
+            None => format!("{}: hidden", mechanism.map_or("Total", Mechanism::title)),
+        };
+        let mut style = forces::arrow_style(mechanism);
+        if label.ends_with(": hidden") {
+            style.color = style.color.with_alpha(70);
+        }
         panel.series.push(Series {
-            label: format!("{}: {}", arrow.title(), picture.units.write(arrow.force)),
+            label,
             points: Vec::new(),
-            style: forces::arrow_style(arrow.mechanism),
+            style,
         });
     }
 }

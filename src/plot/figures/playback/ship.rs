@@ -95,7 +95,7 @@ pub fn velocity_arrow(state: &ShipState, frame: &DAffine2) -> (Arrow, Label) {
 }
 
 /// The pivot point x_p = -v / r as a small diamond on the centreline, while it lies
-/// within one ship length of midship; None otherwise.
+/// within one ship length of midship, and its label; None otherwise.
 pub fn pivot_marker(instant: &Instant, length_m: f64, frame: &DAffine2) -> Option<(Shape, Label)> {
     let x_p = pivot_point_m(&instant.state).filter(|x| x.abs() <= length_m)?;
     let h = 0.025 * length_m;
@@ -108,8 +108,9 @@ pub fn pivot_marker(instant: &Instant, length_m: f64, frame: &DAffine2) -> Optio
             ..LineStyle::solid(INK)
         }),
     };
+    // At the marker: the layout sets the text beside the hull, with a leader.
     let label = Label {
-        at: place(frame, [x_p, -2.0 * h]),
+        at: place(frame, [x_p, 0.0]),
         text: format!("pivot point {x_p:.0} m"),
     };
     Some((shape, label))

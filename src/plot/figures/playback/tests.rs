@@ -80,7 +80,7 @@ fn the_ship_panel_draws_each_shown_mechanism_and_the_pivot_point() {
     assert_eq!(scaled.len(), n);
     assert_eq!(scaled[..n - 1], dimensional[..n - 1]);
     assert!(
-        dimensional[n - 1].label.ends_with(" kN"),
+        dimensional[n - 1].label.ends_with(" MN"),
         "{}",
         dimensional[n - 1].label
     );
@@ -114,5 +114,170 @@ fn the_readout_follows_the_instant() {
     assert!(
         notes.iter().any(|n| n.starts_with("delta = -35.0 deg")),
         "{notes:?}"
+    );
+}
+
+/// The value at `time_s` of the series `label` of a time panel (linear between points).
+fn series_at(panel: &Panel, label: &str, time_s: f64) -> f64 {
+    let points = &panel
+        .series
+        .iter()
+        .find(|s| s.label == label)
+        .unwrap_or_else(|| panic!("no series {label}"))
+        .points;
+    let i = points
+        .partition_point(|p| p[0] <= time_s)
+        .clamp(1, points.len() - 1);
+    let (a, b) = (points[i - 1], points[i]);
+    a[1] + (b[1] - a[1]) * (time_s - a[0]) / (b[0] - a[0])
+}
+
+/// The number after `key` in a legend text such as "Rudder: X -0.12, Y 1.23 MN, ...".
+fn legend_value(text: &str, key: &str) -> f64 {
+    let at = text
+        .find(key)
+        .unwrap_or_else(|| panic!("{key} not in {text}"))
+        + key.len();
+    text[at..]
+        .split([',', ' '])
+        .find(|w| !w.is_empty())
+        .and_then(|w| w.parse().ok())
+        .unwrap_or_else(|| panic!("no number after {key} in {text}"))
+}
+
+#[test]
+fn legend_scale_bar_and_time_plots_share_their_units() {
+    let ship = tanker();
+    let run = turn();
+    let labelled = LabelledRun::new("turn", &run);
+    let t = 300.0;
+    for nondimensional in [false, true] {
+        let options = PlaybackOptions {
+            nondimensional,
+            ..PlaybackOptions::at(t)
+        };
+        let figures = figures_for(&ship, &labelled, &options);
+        let ship_panel = &figures[0].panels[0];
+        let [side, moment] = [&figures[1].panels[1], &figures[1].panels[2]];
+        let legend = |title: &str| {
+            ship_panel
+                .series
+                .iter()
+                .find(|s| s.label.starts_with(&format!("{title}: ")))
+                .map(|s| s.label.clone())
+                .unwrap_or_else(|| panic!("no legend for {title}"))
+        };
+        let bar = ship_panel
+            .arrows
+            .last()
+            .map(|a| a.label.clone())
+            .unwrap_or_default();
+        let (y_key, n_key) = if nondimensional {
+            assert!(
+                side.y.label.starts_with("Y' = Y / (rho/2 U0^2 L T)"),
+                "{}",
+                side.y.label
+            );
+            assert!(moment.y.label.starts_with("N' = N / (rho/2 U0^2 L^2 T)"));
+            assert!(bar.ends_with("(X', Y')"), "{bar}");
+            ("Y' ", "N' ")
+        } else {
+            assert_eq!(side.y.label, "Y (MN)");
+            assert_eq!(moment.y.label, "N (MN m)");
+            assert!(bar.ends_with(" MN"), "{bar}");
+            ("Y ", "N ")
+        };
+        // The legend's Y and N are the time plots' values at the cursor, to the
+        // legend's printed precision.
+        for title in ["Rudder", "Propeller", "Total"] {
+            let text = legend(title);
+            let precision = if nondimensional { 5e-5 } else { 5e-3 };
+            let y = legend_value(&text, y_key);
+            assert!(
+                (series_at(side, title, t) - y).abs() <= precision,
+                "{text}: {} against {y}",
+                series_at(side, title, t)
+            );
+            let n = legend_value(&text, n_key);
+            let precision = if nondimensional { 5e-5 } else { 5e-2 };
+            assert!(
+                (series_at(moment, title, t) - n).abs() <= precision,
+                "{text}"
+            );
+        }
+    }
+    // The coefficients are the forces over rho/2 U0^2 L T (and L^2 T for N).
+    let units = ForceUnits::nondimensional(&ship, run.setup.approach_speed_m_s);
+    let ForceUnits::Nondimensional { force_n, length_m } = units else {
+        panic!("{units:?}");
+    };
+    let dimensional = figures_for(&ship, &labelled, &PlaybackOptions::at(t));
+    let scaled = figures_for(
+        &ship,
+        &labelled,
+        &PlaybackOptions {
+            nondimensional: true,
+            ..PlaybackOptions::at(t)
+        },
+    );
+    let y_mn = series_at(&dimensional[1].panels[1], "Total", t);
+    let y_nondim = series_at(&scaled[1].panels[1], "Total", t);
+    assert!(
+        (y_mn * 1e6 / force_n - y_nondim).abs() < 1e-9,
+        "{y_mn} {y_nondim}"
+    );
+    let n_mn = series_at(&dimensional[1].panels[2], "Total", t);
+    let n_nondim = series_at(&scaled[1].panels[2], "Total", t);
+    assert!((n_mn * 1e6 / (force_n * length_m) - n_nondim).abs() < 1e-9);
+}
+
+#[test]
+fn the_ship_panels_scale_stays_whatever_is_hidden() {
+    let ship = tanker();
+    let run = turn();
+    let labelled = LabelledRun::new("turn", &run);
+    let place = |shown: Vec<Mechanism>, t: f64| {
+        let options = PlaybackOptions {
+            shown,
+            ..PlaybackOptions::at(t)
+        };
+        let figures = figures_for(&ship, &labelled, &options);
+        crate::plot::layout::layout_row_scaled(&figures, 1000, 690, Some(1.0)).panels[0]
+    };
+    let all = place(Mechanism::ALL.to_vec(), 300.0);
+    let width = |p: &crate::plot::layout::PanelLayout| p.x_range[1] - p.x_range[0];
+    for shown in [
+        vec![],
+        vec![Mechanism::Rudder],
+        vec![Mechanism::Propeller, Mechanism::CrossFlow],
+    ] {
+        let some = place(shown.clone(), 300.0);
+        assert_eq!(some.rect, all.rect, "{shown:?}");
+        assert_eq!(width(&some), width(&all), "{shown:?}");
+    }
+    // And over the run: the same metres per pixel at every instant.
+    for t in [0.0, 120.0, 600.0, 900.0] {
+        let later = place(Mechanism::ALL.to_vec(), t);
+        assert_eq!(later.rect, all.rect, "t = {t}");
+        assert!((width(&later) - width(&all)).abs() < 1e-9, "t = {t}");
+    }
+}
+
+#[test]
+fn a_straight_run_prints_no_centre_of_action() {
+    // At t = 0 of the turn the ship runs straight: its forces are next to nothing but
+    // resistance and thrust, and no mechanism is labelled with a centre beyond the hull.
+    let ship = tanker();
+    let run = turn();
+    let labelled = LabelledRun::new("turn", &run);
+    let figures = figures_for(&ship, &labelled, &PlaybackOptions::at(0.0));
+    let labels: Vec<&str> = figures[0].panels[0]
+        .labels
+        .iter()
+        .map(|l| l.text.as_str())
+        .collect();
+    assert!(
+        labels.iter().all(|l| !l.contains("acts beyond the hull")),
+        "{labels:?}"
     );
 }
