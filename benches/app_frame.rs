@@ -207,8 +207,9 @@ fn drag_frames(c: &mut Criterion) {
 }
 
 /// A playback frame while playing the 20/20 zigzag at x10 (target 16 ms): the cursor
-/// moves on, the playback figures are rebuilt, laid out, tessellated and drawn (fast,
-/// one sample, as while a slider is dragged), and the window painted. From the end it starts again.
+/// moves on, the playback figures are rebuilt and laid out, the items that changed
+/// tessellated and the rectangles they touch redrawn at full quality (4x MSAA, as when
+/// paused), and the window painted. From the end it starts again.
 fn playback_frames(c: &mut Criterion) {
     let mut group = c.benchmark_group("app frame while playing, 1280x800");
     group.sample_size(20);

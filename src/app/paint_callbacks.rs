@@ -14,7 +14,7 @@ use eframe::egui;
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
-use crate::plot::gpu::{GpuMesh, PlotPipeline};
+use crate::plot::gpu::{GpuMesh, PipelineSpec, PlotPipeline, render_pipeline};
 use crate::plot::mesh::Mesh;
 
 const BLIT_SHADER: &str = include_str!("../../shaders/blit.wgsl");
@@ -70,45 +70,19 @@ pub fn install(render_state: &RenderState, sample_count: u32) {
     let device = &render_state.device;
     let samples = sample_count.max(1);
     let blit_layout = sampled_texture_layout(device, "plot blit layout");
-    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some("plot blit pipeline layout"),
-        bind_group_layouts: &[Some(&blit_layout)],
-        immediate_size: 0,
-    });
-    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some("plot blit shader"),
-        source: wgpu::ShaderSource::Wgsl(BLIT_SHADER.into()),
-    });
-    let blit = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("plot blit"),
-        layout: Some(&layout),
-        vertex: wgpu::VertexState {
-            module: &shader,
-            entry_point: Some("vs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[],
-        },
-        primitive: wgpu::PrimitiveState::default(),
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState {
-            count: samples,
-            mask: !0,
-            alpha_to_coverage_enabled: false,
-        },
-        fragment: Some(wgpu::FragmentState {
-            module: &shader,
-            entry_point: Some("fs_main"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
+    let blit = render_pipeline(
+        device,
+        &PipelineSpec {
+            label: "plot blit",
+            shader: BLIT_SHADER,
+            bind_group_layouts: &[&blit_layout],
+            vertex: None,
+            target_format: render_state.target_format,
+            sample_count: samples,
             // A plot covers its area with its own opaque background.
-            targets: &[Some(wgpu::ColorTargetState {
-                format: render_state.target_format,
-                blend: None,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
-        }),
-        multiview_mask: None,
-        cache: None,
-    });
+            blend: None,
+        },
+    );
     let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
         label: Some("plot blit"),
         mag_filter: wgpu::FilterMode::Linear,
@@ -208,7 +182,7 @@ impl CallbackTrait for Backdrop {
                     *key = self.key;
                 }
                 None => {
-                    let gpu = resources.fill.upload(device, &self.mesh);
+                    let gpu = resources.fill.upload(device, queue, &self.mesh);
                     resources.backdrop = Some((self.key, gpu));
                 }
             }

@@ -7,10 +7,9 @@ use std::collections::HashMap;
 use eframe::egui;
 use eframe::egui_wgpu::RenderState;
 
-use super::plot_texture::{PlotTexture, Quality};
+use super::plot_texture::PlotTexture;
 use crate::plot::figure::{Figure, Panel};
 use crate::plot::layout::{Layout, PanelLayout, layout_row_scaled, layout_scaled};
-use crate::plot::tessellate::{Detail, tessellate_with};
 
 /// Panned or zoomed ranges of one panel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,8 +26,6 @@ pub struct PlotView {
     /// What the texture shows: (revision, size, zoom state); redraw only when it changes.
     drawn: Option<(u64, [u32; 2], u64)>,
     zoom_revision: u64,
-    /// Whether the texture shows a fast frame that needs its fine one.
-    needs_fine: bool,
     /// Where the plot was last shown, in points, and the pixels per point then.
     shown_at: Option<(egui::Rect, f64)>,
     /// A drag moves a time cursor instead of panning (the right button pans then):
@@ -36,7 +33,8 @@ pub struct PlotView {
     /// it clicks.
     pub scrubbing: bool,
     /// The figures change every frame (a playback playing, a live session running):
-    /// draw fast frames, as during a drag, and the fine one once they stand still.
+    /// the plot asks for the next frame. It is drawn as a settled one is (the kept
+    /// picture redraws only what changed, at the same quality).
     pub moving: bool,
 }
 
@@ -132,21 +130,12 @@ impl PlotView {
 
         let key = (revision, size, self.zoom_revision);
         let changed = self.drawn != Some(key) || self.placed.is_none();
-        // A held button is a drag (of a slider or of this plot): draw fast until release.
-        let interacting = self.moving || ui.input(|i| i.pointer.any_down());
+        if self.moving {
+            ui.ctx().request_repaint();
+        }
         if let Some(render_state) = render_state
-            && (changed || (self.needs_fine && !interacting))
+            && changed
         {
-            let quality = if interacting {
-                Quality::Fast
-            } else {
-                Quality::Fine
-            };
-            self.needs_fine = quality == Quality::Fast;
-            let detail = match quality {
-                Quality::Fine => Detail::Fine,
-                Quality::Fast => Detail::Coarse,
-            };
             let zoomed = self.zoomed(figures);
             // Text and lines at the display's scale, however small the panel.
             let placed = match zoomed.as_slice() {
@@ -155,11 +144,7 @@ impl PlotView {
             };
             self.texture
                 .get_or_insert_with(|| PlotTexture::new(render_state))
-                .draw(
-                    render_state,
-                    &tessellate_with(&placed.scene, detail),
-                    quality,
-                );
+                .draw(render_state, &placed.scene);
             self.placed = Some(placed);
             self.drawn = Some(key);
         }

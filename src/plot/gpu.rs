@@ -29,6 +29,113 @@ const TRANSFORM_OFFSET: wgpu::BufferAddress = 8;
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
     wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
 
+/// What one of the project's render pipelines is made of (the plot meshes', the plot
+/// blit's, the widget painter's): the rest is the same for all of them (triangle
+/// lists, no culling, no depth, entry points `vs_main` and `fs_main`).
+pub struct PipelineSpec<'a> {
+    pub label: &'a str,
+    /// WGSL source.
+    pub shader: &'a str,
+    pub bind_group_layouts: &'a [&'a wgpu::BindGroupLayout],
+    /// The one vertex buffer's layout; None for a shader that makes its own vertices.
+    pub vertex: Option<wgpu::VertexBufferLayout<'a>>,
+    pub target_format: wgpu::TextureFormat,
+    /// Must match the render pass it draws in (wgpu rejects a mismatch when drawing).
+    pub sample_count: u32,
+    /// None writes the colour as it is (an opaque copy).
+    pub blend: Option<wgpu::BlendState>,
+}
+
+/// The render pipeline `spec` describes.
+pub fn render_pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::RenderPipeline {
+    let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(spec.label),
+        source: wgpu::ShaderSource::Wgsl(spec.shader.into()),
+    });
+    let bind_group_layouts: Vec<Option<&wgpu::BindGroupLayout>> =
+        spec.bind_group_layouts.iter().copied().map(Some).collect();
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(spec.label),
+        bind_group_layouts: &bind_group_layouts,
+        immediate_size: 0,
+    });
+    let vertex_buffers = [spec.vertex.clone()];
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(spec.label),
+        layout: Some(&layout),
+        vertex: wgpu::VertexState {
+            module: &shader,
+            entry_point: Some("vs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: if spec.vertex.is_some() {
+                &vertex_buffers
+            } else {
+                &[]
+            },
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState {
+            count: spec.sample_count,
+            mask: !0,
+            alpha_to_coverage_enabled: false,
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &shader,
+            entry_point: Some("fs_main"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets: &[Some(wgpu::ColorTargetState {
+                format: spec.target_format,
+                blend: spec.blend,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// A bind group layout of one uniform buffer of `size` bytes (binding 0), read by a
+/// vertex shader.
+pub fn uniform_layout(device: &wgpu::Device, label: &str, size: u64) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some(label),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(size),
+            },
+            count: None,
+        }],
+    })
+}
+
+/// A uniform buffer of `contents` and its bind group of `layout`.
+pub fn uniform_buffer(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    label: &str,
+    contents: &[u8],
+) -> (wgpu::Buffer, wgpu::BindGroup) {
+    let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+    });
+    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: buffer.as_entire_binding(),
+        }],
+    });
+    (buffer, bind_group)
+}
+
 /// The render pipeline for plot meshes, for one target format and sample count.
 #[derive(Debug)]
 pub struct PlotPipeline {
@@ -46,81 +153,25 @@ impl PlotPipeline {
         target_format: wgpu::TextureFormat,
         sample_count: u32,
     ) -> Self {
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("plot shader"),
-            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
-        });
-        let bind_group_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("plot view layout"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(size_of::<ViewUniform>() as u64),
-                },
-                count: None,
-            }],
-        });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("plot pipeline layout"),
-            bind_group_layouts: &[Some(&bind_group_layout)],
-            immediate_size: 0,
-        });
-        let blend = wgpu::BlendState {
-            color: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::SrcAlpha,
-                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                operation: wgpu::BlendOperation::Add,
-            },
-            alpha: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::One,
-                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                operation: wgpu::BlendOperation::Add,
-            },
-        };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("plot pipeline"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
+        let bind_group_layout =
+            uniform_layout(device, "plot view layout", size_of::<ViewUniform>() as u64);
+        let pipeline = render_pipeline(
+            device,
+            &PipelineSpec {
+                label: "plot pipeline",
+                shader: SHADER,
+                bind_group_layouts: &[&bind_group_layout],
+                vertex: Some(wgpu::VertexBufferLayout {
                     array_stride: size_of::<Vertex>() as wgpu::BufferAddress,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &VERTEX_ATTRIBUTES,
-                })],
+                }),
+                target_format,
+                sample_count,
+                // Straight-alpha colours.
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
             },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleList,
-                strip_index_format: None,
-                front_face: wgpu::FrontFace::Ccw,
-                cull_mode: None,
-                unclipped_depth: false,
-                polygon_mode: wgpu::PolygonMode::Fill,
-                conservative: false,
-            },
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState {
-                count: sample_count,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: target_format,
-                    blend: Some(blend),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        );
         Self {
             pipeline,
             bind_group_layout,
@@ -139,25 +190,13 @@ impl PlotPipeline {
 
     /// Copies `mesh` to new GPU buffers, with the identity transform. Empty vertex or
     /// index lists get no buffer (wgpu rejects zero-size buffers in some uses).
-    pub fn upload(&self, device: &wgpu::Device, mesh: &Mesh) -> GpuMesh {
-        let init = |label, contents: &[u8], usage| {
-            (!contents.is_empty()).then(|| {
-                device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                    label: Some(label),
-                    contents,
-                    usage: usage | wgpu::BufferUsages::COPY_DST,
-                })
-            })
-        };
-        let vertices = init(
-            "plot vertices",
+    pub fn upload(&self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) -> GpuMesh {
+        let mut buffers = MeshBuffers::new("plot");
+        buffers.write(
+            device,
+            queue,
             bytemuck::cast_slice(&mesh.vertices),
-            wgpu::BufferUsages::VERTEX,
-        );
-        let indices = init(
-            "plot indices",
             bytemuck::cast_slice(&mesh.indices),
-            wgpu::BufferUsages::INDEX,
         );
         let view = ViewUniform {
             viewport_px: viewport_of(mesh),
@@ -165,22 +204,14 @@ impl PlotPipeline {
             offset: [0.0, 0.0],
             _pad: [0.0, 0.0],
         };
-        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("plot view"),
-            contents: bytemuck::bytes_of(&view),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("plot view"),
-            layout: &self.bind_group_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniform.as_entire_binding(),
-            }],
-        });
+        let (uniform, bind_group) = uniform_buffer(
+            device,
+            &self.bind_group_layout,
+            "plot view",
+            bytemuck::bytes_of(&view),
+        );
         GpuMesh {
-            vertices,
-            indices,
+            buffers,
             index_count: drawable_index_count(mesh),
             uniform,
             bind_group,
@@ -190,25 +221,37 @@ impl PlotPipeline {
     /// Records the draw of `mesh` (nothing for an empty one). The pass may be any
     /// lifetime, `'static` included, as egui_wgpu's paint callbacks get.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh) {
-        let (Some(vertices), Some(indices)) = (&mesh.vertices, &mesh.indices) else {
+        self.draw_indices(pass, mesh, 0..mesh.index_count);
+    }
+
+    /// Records the draw of the triangles of `mesh` at `indices` (the part of the range
+    /// inside the mesh's whole triangles).
+    pub fn draw_indices(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        mesh: &GpuMesh,
+        indices: std::ops::Range<u32>,
+    ) {
+        let (Some(vertices), Some(index_buffer)) = (&mesh.buffers.vertices, &mesh.buffers.indices)
+        else {
             return;
         };
-        if mesh.index_count == 0 {
+        let range = indices.start.min(mesh.index_count)..indices.end.min(mesh.index_count);
+        if range.is_empty() {
             return;
         }
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &mesh.bind_group, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
-        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
-        pass.draw_indexed(0..mesh.index_count, 0, 0..1);
+        pass.set_index_buffer(index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(range, 0, 0..1);
     }
 }
 
 /// A mesh on the GPU: vertex and index buffers plus its view uniform and bind group.
 #[derive(Debug)]
 pub struct GpuMesh {
-    vertices: Option<wgpu::Buffer>,
-    indices: Option<wgpu::Buffer>,
+    buffers: MeshBuffers,
     /// Indices to draw: whole triangles only, and none without vertices.
     index_count: u32,
     uniform: wgpu::Buffer,
@@ -221,21 +264,11 @@ impl GpuMesh {
     /// frame by frame reallocates rarely). Sets the viewport to the mesh's size and
     /// keeps the transform.
     pub fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
-        write_or_grow(
+        self.buffers.write(
             device,
             queue,
-            &mut self.vertices,
-            "plot vertices",
             bytemuck::cast_slice(&mesh.vertices),
-            wgpu::BufferUsages::VERTEX,
-        );
-        write_or_grow(
-            device,
-            queue,
-            &mut self.indices,
-            "plot indices",
             bytemuck::cast_slice(&mesh.indices),
-            wgpu::BufferUsages::INDEX,
         );
         self.index_count = drawable_index_count(mesh);
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&viewport_of(mesh)));
@@ -275,9 +308,57 @@ fn drawable_index_count(mesh: &Mesh) -> u32 {
     u32::try_from(whole).unwrap_or(u32::MAX)
 }
 
+/// A vertex and an index buffer that grow as the meshes written into them do: the
+/// plot meshes' and the widget painter's frames.
+#[derive(Debug)]
+pub struct MeshBuffers {
+    label: &'static str,
+    pub vertices: Option<wgpu::Buffer>,
+    pub indices: Option<wgpu::Buffer>,
+}
+
+impl MeshBuffers {
+    /// No buffers yet; `label` names them for wgpu's messages.
+    pub fn new(label: &'static str) -> Self {
+        Self {
+            label,
+            vertices: None,
+            indices: None,
+        }
+    }
+
+    /// Writes the vertex and index bytes, replacing a buffer by a bigger one when it is
+    /// missing or too small (grown to the next power of two, so a mesh that grows
+    /// frame by frame reallocates rarely). Empty data leaves a buffer as it is.
+    pub fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        vertices: &[u8],
+        indices: &[u8],
+    ) {
+        write_or_grow(
+            device,
+            queue,
+            &mut self.vertices,
+            self.label,
+            vertices,
+            wgpu::BufferUsages::VERTEX,
+        );
+        write_or_grow(
+            device,
+            queue,
+            &mut self.indices,
+            self.label,
+            indices,
+            wgpu::BufferUsages::INDEX,
+        );
+    }
+}
+
 /// Writes `data` into `buffer`, replacing the buffer by a bigger one when it is missing
 /// or too small. Empty data leaves the buffer as it is, for reuse.
-pub(crate) fn write_or_grow(
+fn write_or_grow(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
     buffer: &mut Option<wgpu::Buffer>,
@@ -329,8 +410,9 @@ mod tests {
             height_px: 10,
             ..Mesh::default()
         };
-        let mut gpu_mesh = pipeline.upload(device, &empty);
-        assert!(gpu_mesh.vertices.is_none() && gpu_mesh.indices.is_none());
+        let mut gpu_mesh = pipeline.upload(device, queue, &empty);
+        let buffers = &gpu_mesh.buffers;
+        assert!(buffers.vertices.is_none() && buffers.indices.is_none());
         assert_eq!(gpu_mesh.index_count(), 0);
 
         let vertex = Vertex {
@@ -346,16 +428,16 @@ mod tests {
         gpu_mesh.update(device, queue, &mesh);
         let size = |b: &Option<wgpu::Buffer>| b.as_ref().map(wgpu::Buffer::size);
         assert_eq!(
-            size(&gpu_mesh.vertices),
+            size(&gpu_mesh.buffers.vertices),
             Some(128),
             "3 vertices of 24 bytes"
         );
-        assert_eq!(size(&gpu_mesh.indices), Some(16));
+        assert_eq!(size(&gpu_mesh.buffers.indices), Some(16));
         assert_eq!(gpu_mesh.index_count(), 3, "whole triangles only");
 
         // Emptied again: the buffers stay for reuse, but nothing is drawn.
         gpu_mesh.update(device, queue, &empty);
-        assert_eq!(size(&gpu_mesh.vertices), Some(128));
+        assert_eq!(size(&gpu_mesh.buffers.vertices), Some(128));
         assert_eq!(gpu_mesh.index_count(), 0);
 
         // Indices without vertices draw nothing either.

@@ -13,6 +13,7 @@ pub mod figures;
 pub mod film_palette;
 pub mod font;
 pub mod gpu;
+pub mod incremental;
 pub mod layout;
 pub mod mesh;
 pub mod offscreen;

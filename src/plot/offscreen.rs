@@ -223,7 +223,7 @@ impl OffscreenRenderer {
             }
             match &mut self.mesh {
                 Some(gpu_mesh) => gpu_mesh.update(device, &self.queue, mesh),
-                None => self.mesh = Some(self.pipeline.upload(device, mesh)),
+                None => self.mesh = Some(self.pipeline.upload(device, &self.queue, mesh)),
             }
             let (Some(targets), Some(gpu_mesh)) = (&self.targets, &self.mesh) else {
                 return;
@@ -355,40 +355,90 @@ impl Targets {
 
     /// Waits for the submitted copy, then unpads the rows into an image.
     fn read(&self, device: &wgpu::Device) -> Result<RgbaImage, RenderError> {
-        let (sender, receiver) = mpsc::channel();
-        self.readback
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |result| {
-                // The receiver outlives the poll below; if the render already gave
-                // up, nobody is left to tell, and the mapping is dropped with it.
-                sender.send(result).ok();
-            });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(one_line(e)))?;
-        receiver
-            .try_recv()
-            .map_err(|_| RenderError::Readback("the buffer mapping never finished".to_string()))?
-            .map_err(|e| RenderError::Readback(one_line(e)))?;
-
-        let row_bytes = self.width as usize * 4;
-        let mut pixels = Vec::with_capacity(row_bytes * self.height as usize);
-        {
-            let mapped = self
-                .readback
-                .get_mapped_range(..)
-                .map_err(|e| RenderError::Readback(one_line(e)))?;
-            for row in mapped.chunks_exact(self.padded_bytes_per_row as usize) {
-                pixels.extend_from_slice(&row[..row_bytes]);
-            }
-        }
-        self.readback.unmap();
-        Ok(RgbaImage {
-            width: self.width,
-            height: self.height,
-            pixels,
-        })
+        read_mapped(
+            device,
+            &self.readback,
+            self.width,
+            self.height,
+            self.padded_bytes_per_row,
+        )
     }
+}
+
+/// Reads an `Rgba8Unorm` texture (made with `COPY_SRC`) back into an image: what a
+/// kept picture shows, for tests.
+pub fn read_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<RgbaImage, RenderError> {
+    let (width, height) = (texture.width(), texture.height());
+    let padded_bytes_per_row = (width * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("texture readback"),
+        size: u64::from(padded_bytes_per_row) * u64::from(height),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("texture readback"),
+    });
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded_bytes_per_row),
+                rows_per_image: Some(height),
+            },
+        },
+        texture.size(),
+    );
+    queue.submit([encoder.finish()]);
+    read_mapped(device, &readback, width, height, padded_bytes_per_row)
+}
+
+/// Waits for the copy submitted into `readback`, then unpads its rows into an image.
+fn read_mapped(
+    device: &wgpu::Device,
+    readback: &wgpu::Buffer,
+    width: u32,
+    height: u32,
+    padded_bytes_per_row: u32,
+) -> Result<RgbaImage, RenderError> {
+    let (sender, receiver) = mpsc::channel();
+    readback
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |result| {
+            // The receiver outlives the poll below; if the render already gave
+            // up, nobody is left to tell, and the mapping is dropped with it.
+            sender.send(result).ok();
+        });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| RenderError::Readback(one_line(e)))?;
+    receiver
+        .try_recv()
+        .map_err(|_| RenderError::Readback("the buffer mapping never finished".to_string()))?
+        .map_err(|e| RenderError::Readback(one_line(e)))?;
+
+    let row_bytes = width as usize * 4;
+    let mut pixels = Vec::with_capacity(row_bytes * height as usize);
+    {
+        let mapped = readback
+            .get_mapped_range(..)
+            .map_err(|e| RenderError::Readback(one_line(e)))?;
+        for row in mapped.chunks_exact(padded_bytes_per_row as usize) {
+            pixels.extend_from_slice(&row[..row_bytes]);
+        }
+    }
+    readback.unmap();
+    Ok(RgbaImage {
+        width,
+        height,
+        pixels,
+    })
 }
 
 /// Runs `work`, turning the wgpu validation and out-of-memory errors it raises into a

@@ -18,27 +18,10 @@ use super::font::{Font, PathOp, TextPlacement, font};
 use super::mesh::{Mesh, Vertex};
 use super::scene::{Item, Scene};
 
-/// How finely curves (glyph outlines, round joins and caps) are flattened into
-/// straight segments.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Detail {
-    /// 0.05 px: below what the eye or the rasterizer resolves, for settled figures and
-    /// exports.
-    Fine,
-    /// 0.5 px: for the one-sample frames drawn while a figure moves (a playback, a
-    /// drag). A software rasterizer's time goes with the triangle count, and text is
-    /// most of the triangles; aliased edges hide the coarser curves.
-    Coarse,
-}
-
-impl Detail {
-    fn tolerance_px(self) -> f32 {
-        match self {
-            Detail::Fine => 0.05,
-            Detail::Coarse => 0.5,
-        }
-    }
-}
+/// Curve flattening tolerance in pixels (glyph outlines, round joins and caps): below
+/// what the eye or the rasterizer resolves. Every frame, moving or not, and every
+/// export is flattened to it.
+const TOLERANCE_PX: f32 = 0.05;
 
 fn polyline_path(points: &[[f64; 2]], closed: bool) -> Option<Path> {
     let (first, rest) = points.split_first()?;
@@ -59,7 +42,7 @@ struct GlyphMesh {
 
 /// Glyphs already filled, by glyph and size: a figure's text is the same few
 /// characters at a few sizes (tick labels above all), so each is filled once.
-type GlyphCache = HashMap<(u16, u64, Detail), Arc<GlyphMesh>>;
+type GlyphCache = HashMap<(u16, u64), Arc<GlyphMesh>>;
 
 /// Enough for several fonts sizes of every glyph a figure uses; past it the cache
 /// starts again rather than grow without bound.
@@ -108,9 +91,8 @@ fn glyph_mesh(
     filler: &mut FillTessellator,
     glyph: u16,
     size_px: f64,
-    detail: Detail,
 ) -> Arc<GlyphMesh> {
-    let key = (glyph, size_px.to_bits(), detail);
+    let key = (glyph, size_px.to_bits());
     if let Ok(cache) = glyph_cache().lock()
         && let Some(mesh) = cache.get(&key)
     {
@@ -118,7 +100,7 @@ fn glyph_mesh(
     }
     let mut buffers: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
     // TrueType outlines wind their holes the other way: non-zero fill.
-    let options = FillOptions::tolerance(detail.tolerance_px()).with_fill_rule(FillRule::NonZero);
+    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(FillRule::NonZero);
     let mut sink = BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array());
     let path = glyph_path(font, glyph, size_px);
     if filler.tessellate_path(&path, &options, &mut sink).is_err() {
@@ -148,11 +130,10 @@ fn fill_text(
     placement: &TextPlacement,
     size_px: f64,
     color: Color,
-    detail: Detail,
 ) {
     let rgba = color.to_f32();
     for &(glyph, origin) in &placement.glyphs {
-        let mesh = glyph_mesh(font, filler, glyph, size_px, detail);
+        let mesh = glyph_mesh(font, filler, glyph, size_px);
         let Ok(base) = u32::try_from(buffers.vertices.len()) else {
             return;
         };
@@ -169,18 +150,53 @@ fn fill_text(
     }
 }
 
-/// Tessellates every item of `scene` in order (later items draw on top), finely.
+/// Tessellates every item of `scene` in order (later items draw on top).
 pub fn tessellate(scene: &Scene) -> Mesh {
-    tessellate_with(scene, Detail::Fine)
+    let mut tessellator = Tessellator::default();
+    let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
+    let skipped_shapes = (scene.items.iter())
+        .map(|item| tessellator.item_into(item, &mut buffers))
+        .sum();
+    Mesh {
+        width_px: scene.width_px,
+        height_px: scene.height_px,
+        background: scene.background.to_f32(),
+        vertices: buffers.vertices,
+        indices: buffers.indices,
+        skipped_shapes,
+    }
 }
 
-/// [`tessellate`] with curves flattened to `detail`.
-pub fn tessellate_with(scene: &Scene, detail: Detail) -> Mesh {
-    let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
-    let mut stroker = StrokeTessellator::new();
-    let mut filler = FillTessellator::new();
-    let mut skipped_shapes = 0;
-    for item in &scene.items {
+/// One item's triangles, with indices into its own vertices.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ItemMesh {
+    pub vertices: Vec<Vertex>,
+    pub indices: Vec<u32>,
+    /// 1 when the tessellator rejected the shape (drawn as nothing).
+    pub skipped_shapes: usize,
+}
+
+/// lyon's stroke and fill tessellators, kept from item to item.
+#[derive(Default)]
+pub struct Tessellator {
+    stroker: StrokeTessellator,
+    filler: FillTessellator,
+}
+
+impl Tessellator {
+    /// The triangles of one item, as [`tessellate`] makes them in a scene.
+    pub fn item(&mut self, item: &Item) -> ItemMesh {
+        let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
+        let skipped_shapes = self.item_into(item, &mut buffers);
+        ItemMesh {
+            vertices: buffers.vertices,
+            indices: buffers.indices,
+            skipped_shapes,
+        }
+    }
+
+    /// Appends `item`'s triangles to `buffers`; the number of shapes skipped.
+    fn item_into(&mut self, item: &Item, buffers: &mut VertexBuffers<Vertex, u32>) -> usize {
         match item {
             Item::Stroke {
                 points,
@@ -206,30 +222,30 @@ pub fn tessellate_with(scene: &Scene, detail: Detail) -> Mesh {
                 } else {
                     LineCap::Butt
                 };
-                let options = StrokeOptions::tolerance(detail.tolerance_px())
+                let options = StrokeOptions::tolerance(TOLERANCE_PX)
                     .with_line_width(*width_px as f32)
                     .with_line_join(LineJoin::Round)
                     .with_line_cap(cap);
+                let mut skipped = 0;
                 for piece in pieces {
                     let Some(path) = polyline_path(&piece, whole) else {
                         continue;
                     };
-                    let drawn = without_partial_output(&mut buffers, |buffers| {
+                    let drawn = without_partial_output(buffers, |buffers| {
                         let mut sink = BuffersBuilder::new(buffers, |v: StrokeVertex| Vertex {
                             position_px: v.position().to_array(),
                             color: rgba,
                         });
-                        stroker.tessellate_path(&path, &options, &mut sink)
+                        self.stroker.tessellate_path(&path, &options, &mut sink)
                     });
-                    skipped_shapes += usize::from(drawn.is_err());
+                    skipped += usize::from(drawn.is_err());
                 }
+                skipped
             }
-            Item::Fill { points, color } => {
-                if let Some(path) = polyline_path(points, true) {
-                    let drawn = fill(&mut filler, &mut buffers, &path, *color, FillRule::EvenOdd);
-                    skipped_shapes += usize::from(drawn.is_err());
-                }
-            }
+            Item::Fill { points, color } => polyline_path(points, true).map_or(0, |path| {
+                let drawn = fill(&mut self.filler, buffers, &path, *color, FillRule::EvenOdd);
+                usize::from(drawn.is_err())
+            }),
             Item::Text {
                 text,
                 position,
@@ -241,25 +257,17 @@ pub fn tessellate_with(scene: &Scene, detail: Detail) -> Mesh {
                 if let Some(font) = font() {
                     let placement = font.place(text, *size_px, *position, *anchor, *rotation_deg);
                     fill_text(
-                        &mut filler,
-                        &mut buffers,
+                        &mut self.filler,
+                        buffers,
                         font,
                         &placement,
                         *size_px,
                         *color,
-                        detail,
                     );
                 }
+                0
             }
         }
-    }
-    Mesh {
-        width_px: scene.width_px,
-        height_px: scene.height_px,
-        background: scene.background.to_f32(),
-        vertices: buffers.vertices,
-        indices: buffers.indices,
-        skipped_shapes,
     }
 }
 
@@ -287,8 +295,7 @@ fn fill(
     rule: FillRule,
 ) -> TessellationResult {
     let rgba = color.to_f32();
-    // Polygons have no curves to flatten.
-    let options = FillOptions::tolerance(Detail::Fine.tolerance_px()).with_fill_rule(rule);
+    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(rule);
     without_partial_output(buffers, |buffers| {
         let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
             position_px: v.position().to_array(),
@@ -410,24 +417,28 @@ mod tests {
     }
 
     #[test]
-    fn coarse_text_has_fewer_triangles_and_about_the_same_ink() {
-        let label = Item::Text {
-            text: "Ideal fluid: X 59, Y -2009 kN".into(),
-            position: [2.0, 50.0],
-            size_px: 13.0,
-            anchor: Anchor::Start,
-            rotation_deg: 0.0,
-            color: Color::BLACK,
-        };
-        let fine = tessellate(&scene(vec![label.clone()]));
-        let coarse = tessellate_with(&scene(vec![label]), Detail::Coarse);
-        assert!(
-            10 * coarse.triangle_count() < 7 * fine.triangle_count(),
-            "{} coarse, {} fine",
-            coarse.triangle_count(),
-            fine.triangle_count()
-        );
-        let (a, b) = (triangle_area(&coarse), triangle_area(&fine));
-        assert!((a - b).abs() < 0.05 * b, "{a} px² coarse, {b} px² fine");
+    fn an_item_alone_makes_its_triangles_in_the_scene() {
+        let items = vec![
+            line(Dash::LongDash),
+            Item::Text {
+                text: "Ideal fluid: X 59, Y -2009 kN".into(),
+                position: [2.0, 50.0],
+                size_px: 13.0,
+                anchor: Anchor::Start,
+                rotation_deg: 0.0,
+                color: Color::BLACK,
+            },
+        ];
+        let whole = tessellate(&scene(items.clone()));
+        let mut tessellator = Tessellator::default();
+        let (mut vertices, mut indices) = (Vec::new(), Vec::new());
+        for item in &items {
+            let one = tessellator.item(item);
+            let base = vertices.len() as u32;
+            vertices.extend(one.vertices);
+            indices.extend(one.indices.iter().map(|i| i + base));
+        }
+        assert!(whole.triangle_count() > 100, "{}", whole.triangle_count());
+        assert_eq!((whole.vertices, whole.indices), (vertices, indices));
     }
 }

@@ -32,11 +32,43 @@ mod tests;
 
 use resources::PainterResources;
 
-/// Draws egui's meshes in this window from now on. Windows with an sRGB target are
-/// left to egui_wgpu, whose shader converts the colours for them.
-pub fn install(ctx: &egui::Context, render_state: &RenderState, sample_count: u32) {
-    if render_state.target_format.is_srgb() {
-        return;
+/// Who draws egui's widgets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WidgetPainter {
+    /// This painter: for CPU rasterizers (lavapipe, llvmpipe, WARP), where egui_wgpu's
+    /// shader costs milliseconds a frame.
+    Own,
+    /// egui_wgpu's painter, unchanged: on every hardware adapter, where its shader
+    /// costs nothing worth saving and upstream's path is the tested one.
+    EguiWgpu,
+}
+
+impl WidgetPainter {
+    /// The painter for an adapter of this type (wgpu's `AdapterInfo::device_type`).
+    pub fn for_device(device_type: wgpu::DeviceType) -> Self {
+        match device_type {
+            wgpu::DeviceType::Cpu => WidgetPainter::Own,
+            wgpu::DeviceType::DiscreteGpu
+            | wgpu::DeviceType::IntegratedGpu
+            | wgpu::DeviceType::VirtualGpu
+            | wgpu::DeviceType::Other => WidgetPainter::EguiWgpu,
+        }
+    }
+}
+
+/// Draws egui's meshes in this window from now on, on a CPU rasterizer
+/// ([`WidgetPainter::for_device`]); returns who draws them. Windows with an sRGB
+/// target are left to egui_wgpu, whose shader converts the colours for them.
+pub fn install(
+    ctx: &egui::Context,
+    render_state: &RenderState,
+    sample_count: u32,
+) -> WidgetPainter {
+    let device_type = render_state.adapter.get_info().device_type;
+    if render_state.target_format.is_srgb()
+        || WidgetPainter::for_device(device_type) == WidgetPainter::EguiWgpu
+    {
+        return WidgetPainter::EguiWgpu;
     }
     let resources = PainterResources::new(
         &render_state.device,
@@ -49,6 +81,7 @@ pub fn install(ctx: &egui::Context, render_state: &RenderState, sample_count: u3
         .callback_resources
         .insert(resources);
     ctx.add_plugin(MeshPainter::default());
+    WidgetPainter::Own
 }
 
 /// One frame's texture changes, as egui sent them.
@@ -243,7 +276,8 @@ impl CallbackTrait for MeshRun {
         let Some(resources) = resources.get::<PainterResources>() else {
             return;
         };
-        let (Some(vertices), Some(indices)) = (&resources.vertices, &resources.indices) else {
+        let buffers = &resources.buffers;
+        let (Some(vertices), Some(indices)) = (&buffers.vertices, &buffers.indices) else {
             return;
         };
         if resources.uploaded_frame != self.frame.id {

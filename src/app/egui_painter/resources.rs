@@ -11,7 +11,9 @@ use eframe::wgpu;
 
 use super::FrameMeshes;
 use crate::app::paint_callbacks::sampled_texture_layout;
-use crate::plot::gpu::write_or_grow;
+use crate::plot::gpu::{
+    MeshBuffers, PipelineSpec, render_pipeline, uniform_buffer, uniform_layout,
+};
 
 const SHADER: &str = include_str!("../../../shaders/egui_meshes.wgsl");
 
@@ -33,8 +35,7 @@ pub(super) struct PainterResources {
     samplers: HashMap<epaint::textures::TextureOptions, wgpu::Sampler>,
     /// Textures egui freed, dropped once the frame that may still use them is drawn.
     free_next_frame: Vec<TextureId>,
-    pub(super) vertices: Option<wgpu::Buffer>,
-    pub(super) indices: Option<wgpu::Buffer>,
+    pub(super) buffers: MeshBuffers,
     /// The frame whose meshes the buffers hold.
     pub(super) uploaded_frame: u64,
 }
@@ -48,85 +49,27 @@ impl PainterResources {
         target_format: wgpu::TextureFormat,
         samples: u32,
     ) -> Self {
-        let screen_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("egui meshes screen"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: wgpu::BufferSize::new(16),
-                },
-                count: None,
-            }],
-        });
+        let screen_layout = uniform_layout(device, "egui meshes screen", 16);
         let texture_layout = sampled_texture_layout(device, "egui meshes texture");
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("egui meshes"),
-            bind_group_layouts: &[Some(&screen_layout), Some(&texture_layout)],
-            immediate_size: 0,
-        });
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("egui meshes"),
-            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
-        });
-        // egui's colours are premultiplied.
-        let over = wgpu::BlendComponent {
-            src_factor: wgpu::BlendFactor::One,
-            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-            operation: wgpu::BlendOperation::Add,
-        };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("egui meshes"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
+        let pipeline = render_pipeline(
+            device,
+            &PipelineSpec {
+                label: "egui meshes",
+                shader: SHADER,
+                bind_group_layouts: &[&screen_layout, &texture_layout],
+                vertex: Some(wgpu::VertexBufferLayout {
                     array_stride: size_of::<epaint::Vertex>() as wgpu::BufferAddress,
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &VERTEX_ATTRIBUTES,
-                })],
+                }),
+                target_format,
+                sample_count: samples,
+                // egui's colours are premultiplied.
+                blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
             },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState {
-                count: samples,
-                mask: !0,
-                alpha_to_coverage_enabled: false,
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[Some(wgpu::ColorTargetState {
-                    format: target_format,
-                    blend: Some(wgpu::BlendState {
-                        color: over,
-                        alpha: over,
-                    }),
-                    write_mask: wgpu::ColorWrites::ALL,
-                })],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let screen_buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("egui meshes screen"),
-            size: 16,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let screen_bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("egui meshes screen"),
-            layout: &screen_layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: screen_buffer.as_entire_binding(),
-            }],
-        });
+        );
+        let (screen_buffer, screen_bind_group) =
+            uniform_buffer(device, &screen_layout, "egui meshes screen", &[0; 16]);
         Self {
             pipeline,
             screen_buffer,
@@ -136,8 +79,7 @@ impl PainterResources {
             textures: HashMap::new(),
             samplers: HashMap::new(),
             free_next_frame: Vec::new(),
-            vertices: None,
-            indices: None,
+            buffers: MeshBuffers::new("egui meshes"),
             uploaded_frame: 0,
         }
     }
@@ -178,21 +120,11 @@ impl PainterResources {
             let uniform = [size_points[0], size_points[1], 0.0, 0.0];
             queue.write_buffer(&self.screen_buffer, 0, bytemuck::cast_slice(&uniform));
         }
-        write_or_grow(
+        self.buffers.write(
             device,
             queue,
-            &mut self.vertices,
-            "egui vertices",
             bytemuck::cast_slice(&frame.vertices),
-            wgpu::BufferUsages::VERTEX,
-        );
-        write_or_grow(
-            device,
-            queue,
-            &mut self.indices,
-            "egui indices",
             bytemuck::cast_slice(&frame.indices),
-            wgpu::BufferUsages::INDEX,
         );
     }
 

@@ -38,7 +38,10 @@ fn harness(with_painter: bool) -> Harness<'static, Widgets> {
         ))
         .build_eframe(move |cc| {
             if with_painter && let Some(render_state) = &cc.wgpu_render_state {
-                install(&cc.egui_ctx, render_state, 1);
+                // The test renderer is lavapipe: a CPU adapter gets this painter.
+                let device_type = render_state.adapter.get_info().device_type;
+                assert_eq!(device_type, wgpu::DeviceType::Cpu);
+                assert_eq!(install(&cc.egui_ctx, render_state, 1), WidgetPainter::Own);
             }
             Widgets {
                 rudder_deg: 20.0,
@@ -78,6 +81,29 @@ fn the_painter_draws_what_egui_wgpu_draws() {
     // The picture is not blank: the text's anti-aliased edges give many shades.
     let shades: HashSet<[u8; 4]> = ours.pixels().map(|p| p.0).collect();
     assert!(shades.len() > 50, "{} shades", shades.len());
+}
+
+#[test]
+fn only_a_cpu_adapter_gets_the_own_painter() {
+    use wgpu::DeviceType;
+    let painters = [
+        DeviceType::Cpu,
+        DeviceType::DiscreteGpu,
+        DeviceType::IntegratedGpu,
+        DeviceType::VirtualGpu,
+        DeviceType::Other,
+    ]
+    .map(WidgetPainter::for_device);
+    assert_eq!(
+        painters,
+        [
+            WidgetPainter::Own,
+            WidgetPainter::EguiWgpu,
+            WidgetPainter::EguiWgpu,
+            WidgetPainter::EguiWgpu,
+            WidgetPainter::EguiWgpu,
+        ]
+    );
 }
 
 #[test]

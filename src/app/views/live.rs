@@ -366,8 +366,8 @@ impl AppView for LiveView {
             ui.colored_label(egui::Color32::DARK_RED, message);
         }
         let figures = self.build();
-        // While time runs the picture changes at every frame: one sample instead of
-        // 4x MSAA (some 9 ms a frame on lavapipe), sharp again when paused.
+        // While time runs the picture changes at every frame (drawn as sharp as when
+        // paused: the plot redraws only what changed).
         self.plot.moving = self.run.as_ref().is_some_and(|r| !r.paused);
         if self.plot.moving {
             ui.ctx().request_repaint();

@@ -162,7 +162,7 @@ pub fn build(name: FigureName, ship: &Ship, runs: &[LabelledRun]) -> Figure {
 }
 
 #[cfg(test)]
-mod test_support;
+pub(crate) mod test_support;
 
 #[cfg(test)]
 mod tests {
