@@ -6,7 +6,7 @@
 
 use crate::model::Force3;
 use crate::playback::{Mechanism, pivot_point_m};
-use crate::simulation::history::History;
+use crate::simulation::history::{History, Sample};
 use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
 
 pub fn header() -> Vec<String> {
@@ -51,39 +51,7 @@ pub fn to_csv(history: &History) -> Result<Vec<u8>, csv::Error> {
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(header())?;
     for sample in &history.samples {
-        let s = &sample.state;
-        let f = &sample.forces;
-        let mut row = vec![
-            sample.time_s,
-            s.x0_m,
-            s.y0_m,
-            rad_to_deg(s.psi_rad),
-            s.u_m_s,
-            s.v_m_s,
-            rad_to_deg(s.r_rad_s),
-            rps_to_rpm(s.shaft_rate_rps),
-            rad_to_deg(sample.rudder_angle_rad),
-            m_s_to_knots(s.speed_m_s()),
-            rad_to_deg(s.drift_angle_rad()),
-            sample.steam_fraction.unwrap_or(f64::NAN),
-            f.propeller_state.thrust_n * 1e-3,
-            f.propeller_state.torque_n_m * 1e-3,
-            sample.engine_torque_n_m * 1e-3,
-        ];
-        let parts: [Force3; 7] = [
-            f.ideal_fluid,
-            f.hull_lifting,
-            f.cross_flow,
-            f.resistance,
-            f.propeller,
-            f.rudder,
-            f.total(),
-        ];
-        for part in parts {
-            row.extend([part.x_n * 1e-3, part.y_n * 1e-3, part.n_n_m * 1e-3]);
-        }
-        // x_p = -v / r, empty below |r| = 0.01 deg/s.
-        row.push(pivot_point_m(s).unwrap_or(f64::NAN));
+        let row = row(sample);
         // An empty cell where a value does not apply (steam under RPM control, the
         // pivot point of a ship not turning).
         writer.write_record(row.iter().map(|v| {
@@ -95,4 +63,43 @@ pub fn to_csv(history: &History) -> Result<Vec<u8>, csv::Error> {
         }))?;
     }
     writer.into_inner().map_err(|e| e.into_error().into())
+}
+
+/// One sample's values in [`header`] order, in the CSV's units; NaN where a value does
+/// not apply (the CSV's empty cell).
+pub fn row(sample: &Sample) -> Vec<f64> {
+    let s = &sample.state;
+    let f = &sample.forces;
+    let mut row = vec![
+        sample.time_s,
+        s.x0_m,
+        s.y0_m,
+        rad_to_deg(s.psi_rad),
+        s.u_m_s,
+        s.v_m_s,
+        rad_to_deg(s.r_rad_s),
+        rps_to_rpm(s.shaft_rate_rps),
+        rad_to_deg(sample.rudder_angle_rad),
+        m_s_to_knots(s.speed_m_s()),
+        rad_to_deg(s.drift_angle_rad()),
+        sample.steam_fraction.unwrap_or(f64::NAN),
+        f.propeller_state.thrust_n * 1e-3,
+        f.propeller_state.torque_n_m * 1e-3,
+        sample.engine_torque_n_m * 1e-3,
+    ];
+    let parts: [Force3; 7] = [
+        f.ideal_fluid,
+        f.hull_lifting,
+        f.cross_flow,
+        f.resistance,
+        f.propeller,
+        f.rudder,
+        f.total(),
+    ];
+    for part in parts {
+        row.extend([part.x_n * 1e-3, part.y_n * 1e-3, part.n_n_m * 1e-3]);
+    }
+    // x_p = -v / r, empty below |r| = 0.01 deg/s.
+    row.push(pivot_point_m(s).unwrap_or(f64::NAN));
+    row
 }

@@ -97,6 +97,32 @@ impl Characteristics {
     }
 }
 
+/// What a run reports, keyed as `quadrant run --json` and the Python package give it:
+/// its characteristics in the paper's units, or for a schedule of orders (which has
+/// none) where it ended (time, position, heading in degrees, speed in knots, RPM).
+pub fn report(run: &ManeuverRun) -> Vec<(&'static str, Option<f64>)> {
+    use crate::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+    let columns: Vec<(&'static str, Option<f64>)> = Characteristics::of(run)
+        .values()
+        .into_iter()
+        .map(|(c, value)| (c.key(), value))
+        .collect();
+    match run.history.last() {
+        Some(last) if columns.is_empty() => {
+            let s = &last.state;
+            vec![
+                ("t_s", Some(last.time_s)),
+                ("x0_m", Some(s.x0_m)),
+                ("y0_m", Some(s.y0_m)),
+                ("psi_deg", Some(rad_to_deg(s.psi_rad))),
+                ("U_kn", Some(m_s_to_knots(s.speed_m_s()))),
+                ("n_rpm", Some(rps_to_rpm(s.shaft_rate_rps))),
+            ]
+        }
+        _ => columns,
+    }
+}
+
 /// The characteristics a maneuver reports, in [`Characteristics::values`] order; empty
 /// for a schedule of orders.
 pub fn characteristics_of(maneuver: &Maneuver) -> Vec<Characteristic> {

@@ -3,11 +3,11 @@
 use std::path::PathBuf;
 
 use super::{ShipArgs, to_json};
-use quadrant::characteristics::Characteristics;
+use quadrant::characteristics;
 use quadrant::history_csv;
 use quadrant::maneuver::{RunSetup, simulate};
 use quadrant::simulation::resample::{resample, sample_times};
-use quadrant::units::{m_s_to_knots, rad_to_deg, rps_to_rpm};
+use quadrant::units::{m_s_to_knots, rps_to_rpm};
 
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
@@ -106,25 +106,7 @@ pub fn run(args: RunArgs) -> Result<String, String> {
         ];
         super::figure_outputs(&mut outputs, &figures, args.size, png_output, svg_output)?;
     }
-    let mut columns: Vec<(&str, Option<f64>)> = Characteristics::of(&run)
-        .values()
-        .into_iter()
-        .map(|(c, value)| (c.key(), value))
-        .collect();
-    if columns.is_empty()
-        && let Some(last) = run.history.last()
-    {
-        // A schedule of orders: report where it ended.
-        let s = &last.state;
-        columns = vec![
-            ("t_s", Some(last.time_s)),
-            ("x0_m", Some(s.x0_m)),
-            ("y0_m", Some(s.y0_m)),
-            ("psi_deg", Some(rad_to_deg(s.psi_rad))),
-            ("U_kn", Some(m_s_to_knots(s.speed_m_s()))),
-            ("n_rpm", Some(rps_to_rpm(s.shaft_rate_rps))),
-        ];
-    }
+    let columns = characteristics::report(&run);
     if args.json {
         let object: serde_json::Map<String, serde_json::Value> = columns
             .iter()

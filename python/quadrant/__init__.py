@@ -1,0 +1,29 @@
+"""Quadrant from Python: the four-quadrant ship maneuvering core (Oltmann and Sharma
+1984) with NumPy arrays. The numbers are those of the ``quadrant`` command line: the
+same library functions compute them. See docs/python.md."""
+
+from ._quadrant import (
+    CoefficientError,
+    QuadrantError,
+    Run,
+    Ship,
+    ShipFileError,
+    SimulationError,
+    SpecError,
+    ValidateError,
+    run,
+    validate,
+)
+
+__all__ = [
+    "CoefficientError",
+    "QuadrantError",
+    "Run",
+    "Ship",
+    "ShipFileError",
+    "SimulationError",
+    "SpecError",
+    "ValidateError",
+    "run",
+    "validate",
+]
