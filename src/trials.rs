@@ -9,6 +9,7 @@
 //! condition (CSRS) whatever the others run in.
 
 pub mod criteria;
+pub mod json;
 
 use rayon::prelude::*;
 use thiserror::Error;

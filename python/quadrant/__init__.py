@@ -12,6 +12,9 @@ from ._quadrant import (
     SpecError,
     ValidateError,
     run,
+    sensitivity,
+    spp,
+    trials,
     validate,
 )
 
@@ -25,5 +28,8 @@ __all__ = [
     "SpecError",
     "ValidateError",
     "run",
+    "sensitivity",
+    "spp",
+    "trials",
     "validate",
 ]

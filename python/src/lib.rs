@@ -5,6 +5,7 @@
 mod errors;
 mod run;
 mod ship;
+mod studies;
 mod validate;
 
 use pyo3::prelude::*;
@@ -16,5 +17,8 @@ fn _quadrant(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<run::PyRun>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(validate::validate, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::trials, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::spp, m)?)?;
     Ok(())
 }

@@ -56,7 +56,7 @@ def test_to_pandas_has_the_history_columns():
 
 
 def _turn(ship):
-    return quadrant.run(ship, "csrs", "turning:35", duration_s=3000.0)
+    return quadrant.run(ship, "csrs", "turning:35", duration_s=50000.0)
 
 
 def test_two_threads_run_in_parallel():

@@ -38,7 +38,9 @@ def test_edited_copy_differs_and_the_original_does_not():
     base = quadrant.run(ship, "csrs", "turning:35")
     more = quadrant.run(edited, "csrs", "turning:35")
     # Twice the lift growth with slipstream turns the ship tighter.
-    assert more.characteristics["D_T_m"] < base.characteristics["D_T_m"]
+    assert abs(more.characteristics["tactical_diameter_m"]) < abs(
+        base.characteristics["tactical_diameter_m"]
+    )
     assert quadrant.run(ship, "csrs", "turning:35").characteristics == base.characteristics
 
 

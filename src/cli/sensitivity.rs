@@ -8,8 +8,9 @@
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
+use super::sensitivity_output::{matrix_csv, matrix_table, sweep_csv, sweep_table};
 use super::{ManeuverArg, ShipArgs, parse_condition, parse_maneuver, subject_of};
+use quadrant::sensitivity::json::matrix_json;
 use quadrant::sensitivity::{
     DEFAULT_PERCENT, PERCENT_RANGE, SensitivityError, SweepSetup, run_sweep, sweep,
 };

@@ -21,6 +21,7 @@
 //!   not reach a characteristic, leaves that value empty with the reason; the sweep
 //!   goes on. A sweep can be cancelled between runs.
 
+pub mod json;
 pub mod matrix;
 pub mod runs;
 

@@ -1,0 +1,59 @@
+"""Trials, sensitivity and the self-propulsion point: the CLI's JSON numbers."""
+
+import numpy as np
+import pytest
+
+import quadrant
+
+
+def test_trials_equal_cli_json(cli):
+    expected = cli.json("trials", "--json")
+    report = quadrant.trials(quadrant.Ship.bundled("tanker"), "csrs")
+    assert report == expected
+    assert {c["name"] for c in report["criteria"]} >= {"tactical_diameter_over_L"}
+
+
+def test_trials_at_a_speed_equal_cli_json(cli):
+    expected = cli.json("trials", "--json", "--condition", "cprs", "--speed-kn", "12")
+    report = quadrant.trials(quadrant.Ship.bundled("tanker"), "cprs", speed_kn=12.0)
+    assert report.pop("speed_source") == "speed_kn"
+    assert expected.pop("speed_source") == "--speed-kn"
+    assert report == expected
+
+
+def test_sensitivity_matrix_equals_cli_json(cli):
+    expected = cli.json(
+        "sensitivity", "--all", "--json", "--condition", "csrs", "--maneuver", "turning:35",
+        "--percent", "5",
+    )
+    result = quadrant.sensitivity(
+        quadrant.Ship.bundled("tanker"), "csrs", "turning:35", percent=5.0
+    )
+    matrix = result.pop("matrix")
+    rows = result.pop("row_labels")
+    columns = result.pop("column_labels")
+    assert result == expected
+    assert rows == [r["key"] for r in expected["rows"]]
+    assert columns == [c["key"] for c in expected["characteristics"]]
+    assert matrix.shape == (len(rows), len(columns))
+    for i, row in enumerate(expected["rows"]):
+        for j, key in enumerate(columns):
+            value = row["elasticities"][key]
+            if value is None:
+                assert np.isnan(matrix[i, j])
+            else:
+                assert matrix[i, j] == value
+    assert "rudder.k_LR" in rows
+
+
+def test_sensitivity_percent_is_checked():
+    with pytest.raises(quadrant.SpecError, match="percent=150"):
+        quadrant.sensitivity(quadrant.Ship.bundled("tanker"), percent=150.0)
+
+
+def test_spp_equals_cli_json(cli):
+    for condition, speed in [("csrs", None), ("cprm", 8.0)]:
+        args = ["spp", "--json", "--condition", condition]
+        if speed is not None:
+            args += ["--speed-kn", str(speed)]
+        assert quadrant.spp(quadrant.Ship.bundled("tanker"), condition, speed) == cli.json(*args)
