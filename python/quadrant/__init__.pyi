@@ -70,3 +70,31 @@ def run(
 ) -> Run: ...
 def validate() -> Dict[str, Any]:
     """The numbers of ``quadrant validate --json``."""
+def trials(ship: Ship, condition: str = "csrs", speed_kn: Optional[float] = None) -> Dict[str, Any]:
+    """The numbers of ``quadrant trials --json``."""
+def sensitivity(
+    ship: Ship,
+    condition: str = "csrs",
+    maneuver: Optional[str] = "zigzag:20/20",
+    percent: float = 10.0,
+    all: bool = True,
+    dimensions: bool = False,
+    speed_kn: Optional[float] = None,
+) -> Dict[str, Any]:
+    """``quadrant sensitivity --all --json`` plus ``matrix`` (NumPy, rows x columns),
+    ``row_labels`` and ``column_labels``; ``maneuver=None`` sweeps the MSC.137 margins."""
+def montecarlo(
+    ship: Ship,
+    condition: str = "csrs",
+    maneuver: Optional[str] = "turning:35",
+    samples: int = 100,
+    spread_percent: float = 5.0,
+    distribution: str = "normal",
+    groups: Optional[List[str]] = None,
+    seed: int = 1,
+    speed_kn: Optional[float] = None,
+) -> Dict[str, Any]:
+    """The samples of ``quadrant montecarlo --csv`` as arrays: coefficients, draws,
+    characteristics, values, redraws, errors, nominal (and criteria, passed)."""
+def spp(ship: Ship, condition: str = "csrs", speed_kn: Optional[float] = None) -> Dict[str, Any]:
+    """The numbers of ``quadrant spp --json``."""

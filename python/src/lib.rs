@@ -3,6 +3,7 @@
 //! so the numbers are the CLI's, and releases the GIL while it simulates.
 
 mod errors;
+mod monte_carlo;
 mod run;
 mod ship;
 mod studies;
@@ -20,5 +21,6 @@ fn _quadrant(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(studies::trials, m)?)?;
     m.add_function(wrap_pyfunction!(studies::sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(studies::spp, m)?)?;
+    m.add_function(wrap_pyfunction!(monte_carlo::montecarlo, m)?)?;
     Ok(())
 }

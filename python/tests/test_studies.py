@@ -57,3 +57,39 @@ def test_spp_equals_cli_json(cli):
         if speed is not None:
             args += ["--speed-kn", str(speed)]
         assert quadrant.spp(quadrant.Ship.bundled("tanker"), condition, speed) == cli.json(*args)
+
+
+def test_montecarlo_equals_cli_csv(cli, tmp_path):
+    import csv
+
+    path = tmp_path / "samples.csv"
+    cli.run(
+        "montecarlo", "--condition", "csrs", "--maneuver", "turning:35", "--samples", "12",
+        "--spread", "5", "--seed", "3", "--csv", str(path),
+    )
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    study = quadrant.montecarlo(
+        quadrant.Ship.bundled("tanker"), "csrs", "turning:35", samples=12,
+        spread_percent=5.0, seed=3,
+    )
+    assert len(rows) == 12 == study["draws"].shape[0]
+    for i, row in enumerate(rows):
+        for j, key in enumerate(study["coefficients"]):
+            assert study["draws"][i, j] == float(row[key]), key
+        for j, key in enumerate(study["characteristics"]):
+            expected = float(row[key]) if row[key] else np.nan
+            np.testing.assert_equal(study["values"][i, j], expected, err_msg=key)
+        assert int(row["redraws"]) == study["redraws"][i]
+        assert (row["error"] or None) == study["errors"][i]
+    # The draws move the coefficients: the samples' diameters spread around the nominal.
+    diameters = study["values"][:, study["characteristics"].index("tactical_diameter_m")]
+    assert np.nanstd(diameters) > 0.0
+    nominal = quadrant.run(quadrant.Ship.bundled("tanker"), "csrs", "turning:35")
+    assert study["nominal"] == nominal.characteristics
+
+
+def test_montecarlo_trials_give_verdicts():
+    study = quadrant.montecarlo(quadrant.Ship.bundled("tanker"), maneuver=None, samples=3)
+    assert study["passed"].shape == (3, len(study["criteria"]))
+    assert "tactical_diameter_over_L" in study["criteria"]
