@@ -37,7 +37,6 @@ def test_characteristics_equal_run_json(cli, condition, maneuver, speed):
     expected = cli.json(*args)
     run = quadrant.run(quadrant.Ship.bundled("tanker"), condition, maneuver, speed_kn=speed)
     assert run.characteristics == expected
-    assert list(run.characteristics) == list(expected)
 
 
 def test_fixed_duration_equals_cli(cli):

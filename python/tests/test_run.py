@@ -1,5 +1,6 @@
 """Runs: errors as the CLI gives them, pickling, pandas, threads in parallel."""
 
+import os
 import pickle
 import threading
 import time
@@ -15,18 +16,20 @@ def test_spec_errors_carry_the_cli_message(cli):
     message = cli.error("run", "--condition", "csrs", "--maneuver", "zigzag:20/20:nowhere")
     with pytest.raises(quadrant.SpecError) as raised:
         quadrant.run(ship, "csrs", "zigzag:20/20:nowhere")
-    assert message.endswith(str(raised.value)), (message, str(raised.value))
+    # Clap wraps the parser's message: "invalid value ... for '--maneuver <SPEC>': MESSAGE (see --help)".
+    assert f": {raised.value} (see --help)" in message, (message, str(raised.value))
     message = cli.error("run", "--condition", "xyz", "--maneuver", "turning:35")
     with pytest.raises(quadrant.SpecError) as raised:
         quadrant.run(ship, "xyz", "turning:35")
-    assert message.endswith(str(raised.value)), (message, str(raised.value))
+    # Clap wraps the parser's message: "invalid value ... for '--maneuver <SPEC>': MESSAGE (see --help)".
+    assert f": {raised.value} (see --help)" in message, (message, str(raised.value))
 
 
 def test_simulation_errors_carry_the_cli_message(cli):
     ship = quadrant.Ship.bundled("tanker")
-    message = cli.error("run", "--condition", "csrs", "--maneuver", "turning:40")
+    message = cli.error("run", "--condition", "csrs", "--maneuver", "turning:80")
     with pytest.raises(quadrant.SimulationError) as raised:
-        quadrant.run(ship, "csrs", "turning:40")
+        quadrant.run(ship, "csrs", "turning:80")
     assert str(raised.value) == message
     message = cli.error("run", "--condition", "csrs", "--maneuver", "crashback:0",
                         "--speed-kn", "0")
@@ -56,13 +59,38 @@ def test_to_pandas_has_the_history_columns():
 
 
 def _turn(ship):
-    return quadrant.run(ship, "csrs", "turning:35", duration_s=50000.0)
+    return quadrant.run(ship, "csrs", "turning:35", duration_s=100000.0)
+
+
+def test_two_runs_overlap_in_time():
+    """Two threads are inside the simulation at once (a held GIL would serialize them),
+    whatever the number of free cores."""
+    ship = quadrant.Ship.bundled("tanker")
+    spans = []
+    barrier = threading.Barrier(2)
+
+    def job():
+        barrier.wait()
+        start = time.perf_counter()
+        _turn(ship)
+        spans.append((start, time.perf_counter()))
+
+    threads = [threading.Thread(target=job) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    (a0, a1), (b0, b1) = spans
+    overlap = min(a1, b1) - max(a0, b0)
+    assert overlap > 0.5 * min(a1 - a0, b1 - b0), spans
 
 
 def test_two_threads_run_in_parallel():
     ship = quadrant.Ship.bundled("tanker")
     _turn(ship)  # warm up
-    best_single = min(_timed(lambda: _turn(ship)) for _ in range(3))
+    if len(os.sched_getaffinity(0)) < 2:
+        pytest.skip("needs two cores")
+    best_single = min(_timed(lambda: _turn(ship)) for _ in range(5))
 
     def two_threads():
         threads = [threading.Thread(target=_turn, args=(ship,)) for _ in range(2)]
@@ -71,7 +99,7 @@ def test_two_threads_run_in_parallel():
         for t in threads:
             t.join()
 
-    best_pair = min(_timed(two_threads) for _ in range(3))
+    best_pair = min(_timed(two_threads) for _ in range(5))
     # With the GIL held the pair would take two singles; released, it overlaps on 2 cores.
     assert best_pair < 1.8 * best_single, (best_pair, best_single)
 
