@@ -7,8 +7,9 @@
 
 use std::path::PathBuf;
 
-use super::sensitivity_output::{matrix_csv, matrix_json, matrix_table, sweep_csv, sweep_table};
+use super::sensitivity_output::{matrix_csv, matrix_table, sweep_csv, sweep_table};
 use super::study_args::{CANCEL, StudyArgs};
+use quadrant::sensitivity::json::matrix_json;
 use quadrant::sensitivity::{
     DEFAULT_PERCENT, PERCENT_RANGE, SensitivityError, SweepSetup, run_sweep, sweep,
 };
