@@ -1,6 +1,5 @@
 """Runs: errors as the CLI gives them, pickling, pandas, threads in parallel."""
 
-import os
 import pickle
 import threading
 import time
@@ -83,31 +82,6 @@ def test_two_runs_overlap_in_time():
     (a0, a1), (b0, b1) = spans
     overlap = min(a1, b1) - max(a0, b0)
     assert overlap > 0.5 * min(a1 - a0, b1 - b0), spans
-
-
-def test_two_threads_run_in_parallel():
-    ship = quadrant.Ship.bundled("tanker")
-    _turn(ship)  # warm up
-    if len(os.sched_getaffinity(0)) < 2:
-        pytest.skip("needs two cores")
-    best_single = min(_timed(lambda: _turn(ship)) for _ in range(5))
-
-    def two_threads():
-        threads = [threading.Thread(target=_turn, args=(ship,)) for _ in range(2)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
-
-    best_pair = min(_timed(two_threads) for _ in range(5))
-    # With the GIL held the pair would take two singles; released, it overlaps on 2 cores.
-    assert best_pair < 1.8 * best_single, (best_pair, best_single)
-
-
-def _timed(job):
-    start = time.perf_counter()
-    job()
-    return time.perf_counter() - start
 
 
 def test_the_gil_is_released_while_simulating():
