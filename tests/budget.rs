@@ -62,7 +62,7 @@ fn a_turning_circle_whose_ship_stops_making_way_ends_there() {
     let error = turning::run(&mut simulator, &t, None).unwrap_err();
     assert_eq!(
         error.to_string(),
-        "the ship stopped making way at t = 1255 s: u = 0 with the propeller ahead; the turning circle is not defined"
+        "the ship stopped making way at t = 1291 s: u = 0 with the propeller ahead; the turning circle is not defined"
     );
     assert_eq!(error.cause(), FailureCause::NoWay);
     let ManeuverError::Stopped(Stopped::NoWay { time_s, .. }) = error else {
@@ -177,7 +177,7 @@ fn a_sweep_counts_its_wild_ship_as_failed_and_goes_on() {
     assert_eq!(
         k_pr.plus.outcome,
         Err(RunFailure::Run(
-            "the ship stopped making way at t = 1255 s: u = 0 with the propeller ahead; the turning circle is not defined".to_owned()
+            "the ship stopped making way at t = 1291 s: u = 0 with the propeller ahead; the turning circle is not defined".to_owned()
         ))
     );
     // The CQ* ship whose low-advance range shrinks to a fifth: its steps collapse in
@@ -191,7 +191,7 @@ fn a_sweep_counts_its_wild_ship_as_failed_and_goes_on() {
         panic!("{:?}", low_eps.minus.outcome)
     };
     assert!(
-        message.starts_with("the run was stopped at t = 509.36 s: its steps collapsed, 25094 steps where a run of 509 s may take 25093"),
+        message.starts_with("the run was stopped at t = 514.40 s: its steps collapsed, 25145 steps where a run of 514 s may take 25144"),
         "{message}"
     );
     // The sweep went on past them: every run has its outcome, each failure one line.
@@ -225,7 +225,6 @@ fn a_monte_carlo_crashback_with_wild_propellers_stops_them_within_the_budget() {
     let study = monte_carlo(&file, &setup, &|_, _| {}, &AtomicBool::new(false)).unwrap();
     assert_eq!(study.samples.len(), 20);
     let coefficients = catalogue(&file);
-    let mut stopped = 0;
     for sample in &study.samples {
         let Err(failure) = &sample.outcome else {
             continue;
@@ -251,10 +250,11 @@ fn a_monte_carlo_crashback_with_wild_propellers_stops_them_within_the_budget() {
         {
             assert_eq!(steps, step_allowance(time_s, None) + 1, "{message}");
             assert!(rows <= MAX_HISTORY_ROWS, "{message}");
-            stopped += 1;
         }
     }
-    assert!(stopped >= 1, "no sample was stopped by its budget");
+    // With each curve drawn by one factor (docs/studies.md) the wild
+    // propellers no longer occur at this spread; any that the budget stops is checked
+    // above, and CT.const = 0 and k_PR = 1.566 stop by it in the tests before.
 }
 
 fn setup_of(ship: &Ship) -> RunSetup {

@@ -1203,7 +1203,7 @@ fn runs_the_ship_cannot_complete_end_with_one_line() {
             "turning:-35",
         ],
         Some(dir.path()),
-        "turning:-35: the ship stopped making way at t = 1255 s: u = 0 with the propeller ahead; the turning circle is not defined",
+        "turning:-35: the ship stopped making way at t = 1291 s: u = 0 with the propeller ahead; the turning circle is not defined",
     );
     let ct = tanker_variant(dir.path(), "ct.toml", "const = -0.833", "const = 0");
     let line = one_line_error(

@@ -405,10 +405,10 @@ fn the_cli_reports_loops_by_cause_in_the_table_json_and_csv() {
     let completed = json["completed"].as_u64().unwrap() as usize;
     assert_eq!(json["failed"].as_u64().unwrap() as usize, 40 - completed);
     // As docs/studies.md quotes them.
-    assert_eq!((count, completed), (12, 28));
+    assert_eq!((count, completed), (11, 29));
     assert!(
         table.contains(
-            "  28 of 40 completed (P 0.700): the statistics below are of them\n  12 of 40: went into a loop: the helm could not check the swing (P 0.300)\n"
+            "  29 of 40 completed (P 0.725): the statistics below are of them\n  11 of 40: went into a loop: the helm could not check the swing (P 0.275)\n"
         ),
         "{table}"
     );

@@ -186,14 +186,13 @@ fn direct_passes(study: &MonteCarlo, criterion: Criterion) -> usize {
 #[test]
 fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
     // Sigma 6 % of every coefficient: the tactical diameter, 0.894 L inside its limit,
-    // fails in some samples (found with `quadrant montecarlo --trials`). 4 of the 40
-    // drawn ships fail and are not judged: one has no self-propulsion point, two stop
-    // making way in the turning circle, and one crash stop's steps collapse (stopped
-    // by the simulation's budget, tests/budget.rs).
+    // fails in some samples (found with `quadrant montecarlo --trials`). Every drawn
+    // ship has a self-propulsion point and completes its trials: the thrust and torque
+    // curves are drawn as curves, 6 % on each.
     let samples = 40;
     let study = trials_study(samples, 6.0, 17);
     let failed = study.samples.iter().filter(|s| s.outcome.is_err()).count();
-    assert_eq!(failed, 4);
+    assert_eq!(failed, 0);
     let rates = study.pass_rates();
     let rate = rates
         .iter()
@@ -204,7 +203,7 @@ fn a_wide_spread_fails_the_tactical_diameter_sometimes() {
         rate.passed,
         direct_passes(&study, Criterion::TacticalDiameter)
     );
-    assert_eq!((rate.passed, rate.judged), (33, 36));
+    assert_eq!((rate.passed, rate.judged), (39, 40));
     let p = rate.probability().unwrap();
     assert!(p > 0.0 && p < 1.0, "P(pass) {p}");
     // Each sample's pass is its margin's sign.

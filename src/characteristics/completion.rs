@@ -147,7 +147,7 @@ mod tests {
     #[test]
     fn a_ship_that_cannot_check_its_swing_goes_into_a_loop() {
         // With 12 % of its rudder area the tanker checks its first swing only after
-        // turning through 218 deg; with 10 % never.
+        // turning through more than 180 deg; with 10 % never.
         let mut file = tanker();
         file.rudder.A_R_m2 *= 0.1;
         let run = run_of(&file, "zigzag:20/20");
@@ -159,21 +159,21 @@ mod tests {
             Incomplete::Loop { swing: 1 }.cause(),
             "went into a loop: the helm could not check the swing"
         );
-        // The characteristics alone would call it an overshoot of 198 deg.
+        // The characteristics alone would call it an overshoot of 171 deg.
         let values = crate::characteristics::Characteristics::of(&run);
         let overshoot = values.get(crate::characteristics::Characteristic::FirstOvershoot);
         assert!(
-            overshoot.is_some_and(|o| (o - 198.5).abs() < 0.5),
+            overshoot.is_some_and(|o| (o - 170.6).abs() < 0.5),
             "{overshoot:?}"
         );
-        // With 13 % it checks the swing at 140 deg: an overshoot of 120 deg, complete.
+        // With 13 % it checks the swing at 129 deg: an overshoot of 109 deg, complete.
         file.rudder.A_R_m2 = tanker().rudder.A_R_m2 * 0.13;
         let run = run_of(&file, "zigzag:20/20");
         assert_eq!(completion(&run), Ok(()));
         let values = crate::characteristics::Characteristics::of(&run);
         let overshoot = values.get(crate::characteristics::Characteristic::FirstOvershoot);
         assert!(
-            overshoot.is_some_and(|o| (o - 120.0).abs() < 0.5),
+            overshoot.is_some_and(|o| (o - 109.3).abs() < 0.5),
             "{overshoot:?}"
         );
     }

@@ -60,6 +60,19 @@ pub fn ticks_every(from: f64, to: f64, step: f64, target: usize) -> Ticks {
     }
 }
 
+/// The next smaller step of the 1-2-5 sequence (5 -> 2 -> 1 -> 0.5 ...).
+pub fn finer_step(step: f64) -> f64 {
+    let power = 10f64.powf(step.log10().floor());
+    let mantissa = step / power;
+    if mantissa > 4.0 {
+        2.0 * power
+    } else if mantissa > 1.5 {
+        power
+    } else {
+        0.5 * power
+    }
+}
+
 /// About `target` ticks inside [from, to] (either order).
 pub fn ticks(from: f64, to: f64, target: usize) -> Ticks {
     let (lo, hi) = if from <= to { (from, to) } else { (to, from) };
@@ -124,6 +137,15 @@ pub fn format_tick(value: f64, decimals: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn finer_steps_follow_one_two_five() {
+        assert_eq!(finer_step(500.0), 200.0);
+        assert_eq!(finer_step(200.0), 100.0);
+        assert_eq!(finer_step(250.0), 100.0);
+        assert_eq!(finer_step(100.0), 50.0);
+        assert!((finer_step(0.1) - 0.05).abs() < 1e-15);
+    }
 
     #[test]
     fn round_steps() {

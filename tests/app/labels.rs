@@ -184,14 +184,14 @@ fn the_trials_view_has_units_and_the_pullout_and_reverse_spiral() {
     let reverse = &outcome.reverse_spiral;
     assert_eq!(reverse.points.len(), 13);
     assert!(reverse.points.iter().all(|p| p.held));
-    // Its neutral angle lies near the direct spiral's 0.40 deg to port (0.334 deg: the
+    // Its neutral angle lies near the direct spiral's 0.40 deg to port (0.333 deg: the
     // controller holds r' = 0 itself, the direct spiral interpolates between steps).
     let neutral = reverse.neutral_rudder_angle_rad.unwrap().to_degrees();
-    assert!((neutral - 0.334).abs() < 5e-4, "{neutral}");
+    assert!((neutral - 0.333).abs() < 5e-4, "{neutral}");
     assert_eq!(
         harness
             .query_all_by_label_contains(
-                "reverse spiral (r' ±0.5): neutral rudder 0.334 deg, 13/13 held"
+                "reverse spiral (r' ±0.5): neutral rudder 0.333 deg, 13/13 held"
             )
             .count(),
         2

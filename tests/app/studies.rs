@@ -122,10 +122,10 @@ fn a_small_study_shows_the_cores_percentiles_and_cancel_stops_a_large_one() {
         .unwrap();
     let d = spreads[diameter].unwrap();
     // A drawn ship whose run fails has no characteristics; the rest reach the turn.
-    // Of these 20, one has no self-propulsion point and two stop making way in the
-    // turn (u = 0 with the shaft astern, where the turning circle is not defined).
+    // With each curve drawn by one factor all 20 have a self-propulsion point and
+    // complete the turn.
     let failed = core.samples.iter().filter(|s| s.outcome.is_err()).count();
-    assert_eq!(failed, 3, "{failed} of 20 failed");
+    assert_eq!(failed, 0, "{failed} of 20 failed");
     assert_eq!(d.count, 20 - failed);
     harness.get_by_label_contains(&format!(
         "20 samples of {} coefficients in {} factors",

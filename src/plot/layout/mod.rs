@@ -503,13 +503,40 @@ pub fn layout_with(figure: &Figure, width_px: u32, height_px: u32, sizing: Sizin
             .iter()
             .map(|p| p.as_ref().is_some_and(|p| p.legend == LegendSpot::Outside))
             .collect();
-        placed = place_all(&reserve);
+        let widths: Vec<Option<f64>> = placed
+            .iter()
+            .map(|p| p.as_ref().map(|p| p.layout.rect.width()))
+            .collect();
+        let mut narrowed = place_all(&reserve);
+        // A column too narrow to give the legend room (a small export) keeps its
+        // panels whole and the legend in its corner, over the data, rather than lose
+        // the panel or squeeze it below half its width.
+        let mut given_up = false;
+        for (i, (p, width)) in narrowed.iter().zip(&widths).enumerate() {
+            let column = i % columns;
+            if reserve[column] > 0.0
+                && let Some(width) = width
+                && p.as_ref()
+                    .is_none_or(|p| p.layout.rect.width() < 0.5 * width)
+            {
+                reserve[column] = 0.0;
+                given_up = true;
+            }
+        }
+        if given_up {
+            narrowed = place_all(&reserve);
+        }
+        placed = narrowed;
         // Outside once, outside still (a narrower panel does not free a corner).
-        for (p, outside) in placed.iter_mut().zip(before) {
+        for (i, (p, outside)) in placed.iter_mut().zip(before).enumerate() {
             if let Some(p) = p
                 && outside
             {
-                p.legend = LegendSpot::Outside;
+                p.legend = if reserve[i % columns] > 0.0 {
+                    LegendSpot::Outside
+                } else {
+                    LegendSpot::AsAsked
+                };
             }
         }
     }

@@ -10,7 +10,7 @@ use crate::plot::color::Color;
 use crate::plot::figure::{Axis, Dash, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::scene::{Anchor, Item};
 use crate::plot::simplify::{TOLERANCE_PX as SIMPLIFY_TOLERANCE_PX, simplify_runs};
-use crate::plot::ticks::{Ticks, format_tick, ticks, ticks_every};
+use crate::plot::ticks::{Ticks, finer_step, format_tick, ticks, ticks_every};
 
 pub(super) fn draw_panel(
     items: &mut Vec<Item>,
@@ -54,11 +54,23 @@ pub(super) fn draw_panel(
         && panel.x.categories.is_empty()
         && panel.y.categories.is_empty()
     {
-        let step = x_ticks.step.min(y_ticks.step);
-        (
-            ticks_every(placed.x_range[0], placed.x_range[1], step, targets.0),
-            ticks_every(placed.y_range[0], placed.y_range[1], step, targets.1),
-        )
+        let both = |step: f64| {
+            (
+                ticks_every(placed.x_range[0], placed.x_range[1], step, targets.0),
+                ticks_every(placed.y_range[0], placed.y_range[1], step, targets.1),
+            )
+        };
+        let mut step = x_ticks.step.min(y_ticks.step);
+        let mut pair = both(step);
+        // Still fewer than three (large text on a small export): the next finer steps.
+        for _ in 0..2 {
+            if pair.0.values.len().min(pair.1.values.len()) >= 3 {
+                break;
+            }
+            step = finer_step(step);
+            pair = both(step);
+        }
+        pair
     } else {
         (x_ticks, y_ticks)
     };
