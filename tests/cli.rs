@@ -1248,3 +1248,24 @@ fn trials_go_on_past_the_trials_a_ship_cannot_complete() {
     }
     assert_eq!(json["pass"], false);
 }
+
+#[test]
+fn a_reference_table_above_its_size_is_refused_unread() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("tanker_table4_zigzag.csv"),
+        " ".repeat((1 << 20) + 1),
+    )
+    .unwrap();
+    let reference = dir.path().to_str().unwrap();
+    let line = cli_support::one_line_error(
+        &["validate", "--reference", reference],
+        None,
+        "tanker_table4_zigzag.csv: cannot read reference table: larger than 1 MiB, the largest reference table Quadrant reads",
+    );
+    assert_eq!(
+        line.matches("tanker_table4_zigzag.csv").count(),
+        1,
+        "{line}"
+    );
+}

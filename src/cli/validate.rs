@@ -11,8 +11,8 @@ pub struct ValidateArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
-    /// Directory with tanker_table4_zigzag.csv and tanker_table5_turning.csv; the
-    /// bundled copies of the paper's tables if omitted.
+    /// Directory with tanker_table4_zigzag.csv and tanker_table5_turning.csv (each at
+    /// most 1 MiB); the bundled copies of the paper's tables if omitted.
     #[arg(long, value_name = "DIR")]
     reference: Option<PathBuf>,
     /// Both readings of the rudder table (Table 3), straight lines and the smooth
@@ -21,9 +21,13 @@ pub struct ValidateArgs {
     compare_readings: bool,
 }
 
+/// The largest reference table read (the paper's are a few kB), checked before the
+/// read so that a device or an endless stream is refused.
+const MAX_REFERENCE_BYTES: u64 = 1 << 20;
+
 fn read(dir: &std::path::Path, name: &str) -> Result<String, String> {
     let path = dir.join(name);
-    std::fs::read_to_string(&path)
+    quadrant::bounded_read::read_to_string_bounded(&path, MAX_REFERENCE_BYTES, "reference table")
         .map_err(|e| format!("{}: cannot read reference table: {e}", path.display()))
 }
 
