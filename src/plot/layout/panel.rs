@@ -45,35 +45,7 @@ pub(super) fn draw_panel(
             decimals: 0,
         }
     };
-    // Equal scales where an axis got fewer than three ticks (the narrow axis of a tall
-    // track): one step on both axes, the finer, so that the grid is square.
-    let (x_ticks, y_ticks) = if panel.equal_scale
-        && x_ticks.values.len().min(y_ticks.values.len()) < 3
-        && panel.x.tick_step.is_none()
-        && panel.y.tick_step.is_none()
-        && panel.x.categories.is_empty()
-        && panel.y.categories.is_empty()
-    {
-        let both = |step: f64| {
-            (
-                ticks_every(placed.x_range[0], placed.x_range[1], step, targets.0),
-                ticks_every(placed.y_range[0], placed.y_range[1], step, targets.1),
-            )
-        };
-        let mut step = x_ticks.step.min(y_ticks.step);
-        let mut pair = both(step);
-        // Still fewer than three (large text on a small export): the next finer steps.
-        for _ in 0..2 {
-            if pair.0.values.len().min(pair.1.values.len()) >= 3 {
-                break;
-            }
-            step = finer_step(step);
-            pair = both(step);
-        }
-        pair
-    } else {
-        (x_ticks, y_ticks)
-    };
+    let (x_ticks, y_ticks) = square_ticks(panel, placed, targets, x_ticks, y_ticks);
     // The y tick labels: the categories' names, or the tick values.
     let y_labels: Vec<(f64, String)> = if panel.y.categories.is_empty() {
         y_ticks
@@ -198,6 +170,43 @@ pub(super) fn draw_panel(
         Anchor::Middle,
         0.0,
     );
+}
+
+/// Equal scales where an axis got fewer than three ticks (the narrow axis of a tall
+/// track): one step on both axes, the finer, so that the grid is square; where that
+/// still leaves fewer than three (large text on a small export), the next finer steps.
+fn square_ticks(
+    panel: &Panel,
+    placed: &PanelLayout,
+    targets: (usize, usize),
+    x_ticks: Ticks,
+    y_ticks: Ticks,
+) -> (Ticks, Ticks) {
+    if !(panel.equal_scale
+        && x_ticks.values.len().min(y_ticks.values.len()) < 3
+        && panel.x.tick_step.is_none()
+        && panel.y.tick_step.is_none()
+        && panel.x.categories.is_empty()
+        && panel.y.categories.is_empty())
+    {
+        return (x_ticks, y_ticks);
+    }
+    let both = |step: f64| {
+        (
+            ticks_every(placed.x_range[0], placed.x_range[1], step, targets.0),
+            ticks_every(placed.y_range[0], placed.y_range[1], step, targets.1),
+        )
+    };
+    let mut step = x_ticks.step.min(y_ticks.step);
+    let mut pair = both(step);
+    for _ in 0..2 {
+        if pair.0.values.len().min(pair.1.values.len()) >= 3 {
+            break;
+        }
+        step = finer_step(step);
+        pair = both(step);
+    }
+    pair
 }
 
 /// The x axis's tick marks, and its numbers or its slanted category names.
