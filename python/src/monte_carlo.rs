@@ -11,11 +11,11 @@ use pyo3::types::PyDict;
 
 use quadrant::coefficients::Group;
 use quadrant::monte_carlo::{Distribution, MonteCarloSetup, SPREAD_RANGE, monte_carlo as study};
-use quadrant::study::StudySubject;
 
 use crate::errors::{simulation_error, spec_error};
-use crate::run::{approach_speed_m_s, parse_condition};
+use crate::run::parse_condition;
 use crate::ship::PyShip;
+use crate::studies::study_subject;
 
 fn distribution(text: &str) -> PyResult<Distribution> {
     match text.trim() {
@@ -74,23 +74,7 @@ pub fn montecarlo<'py>(
         )));
     }
     let ship = ship.get();
-    let mut file = ship.file.clone();
-    if let Some(v) = speed_kn {
-        approach_speed_m_s(ship, Some(v))?;
-        file.approach_speed_kn = v;
-    }
-    let (subject, spec): (StudySubject, String) = match maneuver {
-        Some(text) => (
-            quadrant::maneuver::Maneuver::parse(text)
-                .map_err(spec_error)?
-                .into(),
-            text.trim().to_owned(),
-        ),
-        None => (
-            StudySubject::Trials,
-            format!("MSC.137 trials at {:.1} kn", file.approach_speed_kn),
-        ),
-    };
+    let (file, subject, spec) = study_subject(ship, speed_kn, maneuver)?;
     let setup = MonteCarloSetup {
         condition: parse_condition(condition)?,
         subject,

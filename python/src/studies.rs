@@ -83,23 +83,7 @@ pub fn sensitivity<'py>(
     }
     let ship = ship.get();
     let condition = parse_condition(condition)?;
-    let mut file = ship.file.clone();
-    if let Some(v) = speed_kn {
-        approach_speed_m_s(ship, Some(v))?;
-        file.approach_speed_kn = v;
-    }
-    let (subject, spec): (StudySubject, String) = match maneuver {
-        Some(text) => (
-            quadrant::maneuver::Maneuver::parse(text)
-                .map_err(spec_error)?
-                .into(),
-            text.trim().to_owned(),
-        ),
-        None => (
-            StudySubject::Trials,
-            format!("MSC.137 trials at {:.1} kn", file.approach_speed_kn),
-        ),
-    };
+    let (file, subject, spec) = study_subject(ship, speed_kn, maneuver)?;
     let setup = SweepSetup {
         percent,
         include_dimensions: dimensions,
@@ -156,4 +140,31 @@ pub fn spp<'py>(
     dict.set_item("thrust_kn", point.thrust_n * 1e-3)?;
     dict.set_item("torque_knm", point.propeller_torque_n_m * 1e-3)?;
     Ok(dict)
+}
+
+/// The ship file at `speed_kn` (if given), and the study's subject: the maneuver that
+/// `maneuver` names, or the MSC.137 trials where it is None, with its spec for messages.
+pub(crate) fn study_subject(
+    ship: &PyShip,
+    speed_kn: Option<f64>,
+    maneuver: Option<&str>,
+) -> PyResult<(quadrant::ship::file::ShipFile, StudySubject, String)> {
+    let mut file = ship.file.clone();
+    if let Some(v) = speed_kn {
+        approach_speed_m_s(ship, Some(v))?;
+        file.approach_speed_kn = v;
+    }
+    let (subject, spec) = match maneuver {
+        Some(text) => (
+            quadrant::maneuver::Maneuver::parse(text)
+                .map_err(spec_error)?
+                .into(),
+            text.trim().to_owned(),
+        ),
+        None => (
+            StudySubject::Trials,
+            format!("MSC.137 trials at {:.1} kn", file.approach_speed_kn),
+        ),
+    };
+    Ok((file, subject, spec))
 }
