@@ -37,6 +37,8 @@ fn line_mesh() -> Mesh {
         background: [1.0; 4],
         vertices: Vec::with_capacity(4 * (POINTS - 1)),
         indices: Vec::with_capacity(6 * (POINTS - 1)),
+        glyphs: Vec::new(),
+        text_index_count: 0,
     };
     for pair in points.windows(2) {
         let ([x0, y0], [x1, y1]) = (pair[0], pair[1]);
@@ -50,7 +52,7 @@ fn line_mesh() -> Mesh {
             [x1 + nx, y1 + ny],
             [x1 - nx, y1 - ny],
         ] {
-            mesh.vertices.push(Vertex { position_px, color });
+            mesh.vertices.push(Vertex::solid(position_px, color));
         }
         mesh.indices.extend([0, 1, 2, 2, 1, 3].map(|i| base + i));
     }

@@ -24,10 +24,7 @@ fn render(renderer: &mut OffscreenRenderer, mesh: &Mesh) -> RgbaImage {
 }
 
 fn vertex(x: f32, y: f32, color: [f32; 4]) -> Vertex {
-    Vertex {
-        position_px: [x, y],
-        color,
-    }
+    Vertex::solid([x, y], color)
 }
 
 /// Appends an axis-aligned rectangle as two triangles.
@@ -56,6 +53,8 @@ fn test_mesh() -> Mesh {
             vertex(4.0, 40.0, RED),
         ],
         indices: vec![0, 1, 2],
+        glyphs: Vec::new(),
+        text_index_count: 0,
     };
     push_rect(&mut mesh, (36.0, 8.0), (60.0, 40.0), HALF_BLUE);
     mesh
@@ -152,6 +151,8 @@ fn empty_mesh_renders_the_background() {
         background: [0.2, 0.4, 0.6, 1.0],
         vertices: Vec::new(),
         indices: Vec::new(),
+        glyphs: Vec::new(),
+        text_index_count: 0,
     };
     let background = [51, 102, 153, 255];
     let image = render(&mut renderer, &empty);
@@ -178,6 +179,8 @@ fn rerendering_at_other_sizes() {
         background: [0.0, 0.0, 0.0, 1.0],
         vertices: Vec::new(),
         indices: Vec::new(),
+        glyphs: Vec::new(),
+        text_index_count: 0,
     };
     push_rect(&mut small, (0.0, 0.0), (10.0, 20.0), [0.0, 1.0, 0.0, 1.0]);
     let image = render(&mut renderer, &small);

@@ -14,7 +14,7 @@ use eframe::egui;
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
-use crate::plot::gpu::{GpuMesh, PipelineSpec, PlotPipeline, render_pipeline};
+use crate::plot::gpu::{GpuMesh, MAIN_ENTRY_POINTS, PipelineSpec, PlotPipeline, render_pipeline};
 use crate::plot::mesh::Mesh;
 
 const BLIT_SHADER: &str = include_str!("../../shaders/blit.wgsl");
@@ -75,6 +75,7 @@ pub fn install(render_state: &RenderState, sample_count: u32) {
         &PipelineSpec {
             label: "plot blit",
             shader: BLIT_SHADER,
+            entry_points: MAIN_ENTRY_POINTS,
             bind_group_layouts: &[&blit_layout],
             vertex: None,
             target_format: render_state.target_format,

@@ -5,10 +5,12 @@
 //! non-sRGB format (such as `Rgba8Unorm`) for the pixels to match egui and SVG viewers.
 
 use std::mem::size_of;
+use std::ops::Range;
 
 use bytemuck::{Pod, Zeroable};
 use wgpu::util::DeviceExt;
 
+use super::atlas::GlyphAtlas;
 use super::mesh::{Mesh, Vertex};
 
 const SHADER: &str = include_str!("../../shaders/plot.wgsl");
@@ -26,16 +28,21 @@ struct ViewUniform {
 /// Byte offset of `scale` (then `offset`) in [`ViewUniform`], for partial writes.
 const TRANSFORM_OFFSET: wgpu::BufferAddress = 8;
 
-const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 2] =
-    wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4, 2 => Float32x2];
+
+/// The vertex and fragment entry points of a shader with one of each.
+pub const MAIN_ENTRY_POINTS: [&str; 2] = ["vs_main", "fs_main"];
 
 /// What one of the project's render pipelines is made of (the plot meshes', the plot
 /// blit's, the widget painter's): the rest is the same for all of them (triangle
-/// lists, no culling, no depth, entry points `vs_main` and `fs_main`).
+/// lists, no culling, no depth).
 pub struct PipelineSpec<'a> {
     pub label: &'a str,
     /// WGSL source.
     pub shader: &'a str,
+    /// The vertex and the fragment shader's entry points in it.
+    pub entry_points: [&'a str; 2],
     pub bind_group_layouts: &'a [&'a wgpu::BindGroupLayout],
     /// The one vertex buffer's layout; None for a shader that makes its own vertices.
     pub vertex: Option<wgpu::VertexBufferLayout<'a>>,
@@ -65,7 +72,7 @@ pub fn render_pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::
         layout: Some(&layout),
         vertex: wgpu::VertexState {
             module: &shader,
-            entry_point: Some("vs_main"),
+            entry_point: Some(spec.entry_points[0]),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             buffers: if spec.vertex.is_some() {
                 &vertex_buffers
@@ -82,7 +89,7 @@ pub fn render_pipeline(device: &wgpu::Device, spec: &PipelineSpec<'_>) -> wgpu::
         },
         fragment: Some(wgpu::FragmentState {
             module: &shader,
-            entry_point: Some("fs_main"),
+            entry_point: Some(spec.entry_points[1]),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             targets: &[Some(wgpu::ColorTargetState {
                 format: spec.target_format,
@@ -136,16 +143,37 @@ pub fn uniform_buffer(
     (buffer, bind_group)
 }
 
-/// The render pipeline for plot meshes, for one target format and sample count.
+/// How a run of a mesh's triangles is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shading {
+    /// Their colours blended over what is there (straight alpha).
+    Blended,
+    /// All opaque (alpha 1): written without blending where [`PlotPipeline::with_opaque`]
+    /// made the pipeline for it, to the same pixels.
+    Opaque,
+    /// Glyph quads, on a target of one sample: each pixel's alpha times the glyph's
+    /// coverage there, blended.
+    Glyphs,
+}
+
+/// The render pipelines for plot meshes, for one target format and sample count.
 #[derive(Debug)]
 pub struct PlotPipeline {
     pipeline: wgpu::RenderPipeline,
     /// The same without blending, for runs of opaque triangles (see [`Self::with_opaque`]).
     opaque: Option<wgpu::RenderPipeline>,
+    /// Glyph quads, at one sample (over the resolved picture). Their own pipeline
+    /// keeps the texture read out of every other triangle's shading: a software
+    /// rasterizer shades blocks of pixels together and would run both sides of a
+    /// branch.
+    glyphs: wgpu::RenderPipeline,
     bind_group_layout: wgpu::BindGroupLayout,
     target_format: wgpu::TextureFormat,
     sample_count: u32,
 }
+
+/// The glyph quads' entry points in the plot shader.
+const GLYPH_ENTRY_POINTS: [&str; 2] = ["vs_glyph", "fs_glyph"];
 
 impl PlotPipeline {
     /// `target_format` and `sample_count` must match the render pass it will draw in
@@ -155,15 +183,26 @@ impl PlotPipeline {
         target_format: wgpu::TextureFormat,
         sample_count: u32,
     ) -> Self {
-        let bind_group_layout =
-            uniform_layout(device, "plot view layout", size_of::<ViewUniform>() as u64);
+        let bind_group_layout = plot_layout(device);
+        let layouts = [&bind_group_layout];
         let pipeline = render_pipeline(
             device,
-            &Self::spec(&[&bind_group_layout], target_format, sample_count, true),
+            &Self::spec(
+                &layouts,
+                MAIN_ENTRY_POINTS,
+                target_format,
+                sample_count,
+                true,
+            ),
+        );
+        let glyphs = render_pipeline(
+            device,
+            &Self::spec(&layouts, GLYPH_ENTRY_POINTS, target_format, 1, true),
         );
         Self {
             pipeline,
             opaque: None,
+            glyphs,
             bind_group_layout,
             target_format,
             sample_count,
@@ -172,6 +211,7 @@ impl PlotPipeline {
 
     fn spec<'a>(
         layouts: &'a [&'a wgpu::BindGroupLayout],
+        entry_points: [&'a str; 2],
         target_format: wgpu::TextureFormat,
         sample_count: u32,
         blend: bool,
@@ -179,6 +219,7 @@ impl PlotPipeline {
         PipelineSpec {
             label: "plot pipeline",
             shader: SHADER,
+            entry_points,
             bind_group_layouts: layouts,
             vertex: Some(wgpu::VertexBufferLayout {
                 array_stride: size_of::<Vertex>() as wgpu::BufferAddress,
@@ -198,7 +239,13 @@ impl PlotPipeline {
     /// skips reading and mixing each sample it covers.
     pub fn with_opaque(mut self, device: &wgpu::Device) -> Self {
         let layouts = [&self.bind_group_layout];
-        let spec = Self::spec(&layouts, self.target_format, self.sample_count, false);
+        let spec = Self::spec(
+            &layouts,
+            MAIN_ENTRY_POINTS,
+            self.target_format,
+            self.sample_count,
+            false,
+        );
         self.opaque = Some(render_pipeline(device, &spec));
         self
     }
@@ -211,61 +258,62 @@ impl PlotPipeline {
         self.sample_count
     }
 
-    /// Copies `mesh` to new GPU buffers, with the identity transform. Empty vertex or
-    /// index lists get no buffer (wgpu rejects zero-size buffers in some uses).
+    /// Copies `mesh` to new GPU buffers (its glyphs to an atlas of its own), with the
+    /// identity transform. Empty vertex or index lists get no buffer (wgpu rejects
+    /// zero-size buffers in some uses).
     pub fn upload(&self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) -> GpuMesh {
-        let mut buffers = MeshBuffers::new("plot");
-        buffers.write(
-            device,
-            queue,
-            bytemuck::cast_slice(&mesh.vertices),
-            bytemuck::cast_slice(&mesh.indices),
-        );
         let view = ViewUniform {
             viewport_px: viewport_of(mesh),
             scale: [1.0, 1.0],
             offset: [0.0, 0.0],
             _pad: [0.0, 0.0],
         };
-        let (uniform, bind_group) = uniform_buffer(
-            device,
-            &self.bind_group_layout,
-            "plot view",
-            bytemuck::bytes_of(&view),
-        );
-        GpuMesh {
-            buffers,
-            index_count: drawable_index_count(mesh),
+        let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("plot view"),
+            contents: bytemuck::bytes_of(&view),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        });
+        let atlas = GlyphAtlas::new(device);
+        let bind_group = plot_bind_group(device, &self.bind_group_layout, &uniform, &atlas);
+        let mut gpu = GpuMesh {
+            buffers: MeshBuffers::new("plot"),
+            index_count: 0,
+            text_start: 0,
             uniform,
             bind_group,
-        }
+            layout: self.bind_group_layout.clone(),
+            atlas,
+        };
+        gpu.update(device, queue, mesh);
+        gpu
     }
 
-    /// Records the draw of `mesh` (nothing for an empty one). The pass may be any
-    /// lifetime, `'static` included, as egui_wgpu's paint callbacks get.
+    /// Records the draw of `mesh`'s shapes (nothing for an empty one), in a pass of
+    /// the pipeline's sample count. The pass may be any lifetime, `'static` included,
+    /// as egui_wgpu's paint callbacks get.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh) {
-        self.draw_indices(pass, mesh, 0..mesh.index_count);
+        self.draw_run(pass, mesh, 0..mesh.text_start, Shading::Blended);
+    }
+
+    /// Records the draw of `mesh`'s text, in a pass of one sample over the picture
+    /// [`Self::draw`] drew, resolved.
+    pub fn draw_text(&self, pass: &mut wgpu::RenderPass<'_>, mesh: &GpuMesh) {
+        self.draw_run(
+            pass,
+            mesh,
+            mesh.text_start..mesh.index_count,
+            Shading::Glyphs,
+        );
     }
 
     /// Records the draw of the triangles of `mesh` at `indices` (the part of the range
-    /// inside the mesh's whole triangles).
-    pub fn draw_indices(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        mesh: &GpuMesh,
-        indices: std::ops::Range<u32>,
-    ) {
-        self.draw_run(pass, mesh, indices, false);
-    }
-
-    /// [`Self::draw_indices`] of triangles that are all opaque (alpha 1) when
-    /// `opaque`, without blending where [`Self::with_opaque`] made the pipeline for it.
+    /// inside the mesh's whole triangles), shaded as `shading` says.
     pub fn draw_run(
         &self,
         pass: &mut wgpu::RenderPass<'_>,
         mesh: &GpuMesh,
-        indices: std::ops::Range<u32>,
-        opaque: bool,
+        indices: Range<u32>,
+        shading: Shading,
     ) {
         let (Some(vertices), Some(index_buffer)) = (&mesh.buffers.vertices, &mesh.buffers.indices)
         else {
@@ -275,8 +323,9 @@ impl PlotPipeline {
         if range.is_empty() {
             return;
         }
-        let pipeline = match &self.opaque {
-            Some(unblended) if opaque => unblended,
+        let pipeline = match (shading, &self.opaque) {
+            (Shading::Glyphs, _) => &self.glyphs,
+            (Shading::Opaque, Some(unblended)) => unblended,
             _ => &self.pipeline,
         };
         pass.set_pipeline(pipeline);
@@ -287,14 +336,26 @@ impl PlotPipeline {
     }
 }
 
-/// A mesh on the GPU: vertex and index buffers plus its view uniform and bind group.
-#[derive(Debug)]
+/// A mesh on the GPU: vertex and index buffers, its view uniform, the glyphs its text
+/// shows, and their bind group.
 pub struct GpuMesh {
     buffers: MeshBuffers,
     /// Indices to draw: whole triangles only, and none without vertices.
     index_count: u32,
+    /// Where the text's indices start (see [`Mesh::text_index_count`]).
+    text_start: u32,
     uniform: wgpu::Buffer,
     bind_group: wgpu::BindGroup,
+    layout: wgpu::BindGroupLayout,
+    atlas: GlyphAtlas,
+}
+
+impl std::fmt::Debug for GpuMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("GpuMesh")
+            .field("index_count", &self.index_count)
+            .finish_non_exhaustive()
+    }
 }
 
 impl GpuMesh {
@@ -303,13 +364,25 @@ impl GpuMesh {
     /// frame by frame reallocates rarely). Sets the viewport to the mesh's size and
     /// keeps the transform.
     pub fn update(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, mesh: &Mesh) {
+        let placed;
+        let vertices = if mesh.glyphs.is_empty() {
+            &mesh.vertices
+        } else {
+            let mut moved = mesh.vertices.clone();
+            if self.atlas.place(device, queue, &mut moved, &mesh.glyphs) {
+                self.bind_group = plot_bind_group(device, &self.layout, &self.uniform, &self.atlas);
+            }
+            placed = moved;
+            &placed
+        };
         self.buffers.write(
             device,
             queue,
-            bytemuck::cast_slice(&mesh.vertices),
+            bytemuck::cast_slice(vertices),
             bytemuck::cast_slice(&mesh.indices),
         );
         self.index_count = drawable_index_count(mesh);
+        self.text_start = self.index_count.saturating_sub(mesh.text_index_count);
         queue.write_buffer(&self.uniform, 0, bytemuck::bytes_of(&viewport_of(mesh)));
     }
 
@@ -329,6 +402,58 @@ impl GpuMesh {
     pub fn index_count(&self) -> u32 {
         self.index_count
     }
+}
+
+/// The plot shader's bind group layout: the view uniform (binding 0, vertex stage) and
+/// the glyph atlas (binding 1, a texture the fragment stage loads texels of).
+fn plot_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("plot view layout"),
+        entries: &[
+            wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: wgpu::BufferSize::new(size_of::<ViewUniform>() as u64),
+                },
+                count: None,
+            },
+            wgpu::BindGroupLayoutEntry {
+                binding: 1,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
+                },
+                count: None,
+            },
+        ],
+    })
+}
+
+fn plot_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    uniform: &wgpu::Buffer,
+    atlas: &GlyphAtlas,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("plot view"),
+        layout,
+        entries: &[
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: wgpu::BindingResource::TextureView(atlas.view()),
+            },
+        ],
+    })
 }
 
 /// The mesh's canvas size, never zero so the shader does not divide by it.
@@ -454,10 +579,7 @@ mod tests {
         assert!(buffers.vertices.is_none() && buffers.indices.is_none());
         assert_eq!(gpu_mesh.index_count(), 0);
 
-        let vertex = Vertex {
-            position_px: [0.0, 0.0],
-            color: [1.0; 4],
-        };
+        let vertex = Vertex::solid([0.0, 0.0], [1.0; 4]);
         let mesh = Mesh {
             skipped_shapes: 0,
             vertices: vec![vertex; 3],
@@ -469,7 +591,7 @@ mod tests {
         assert_eq!(
             size(&gpu_mesh.buffers.vertices),
             Some(128),
-            "3 vertices of 24 bytes"
+            "3 vertices of 32 bytes"
         );
         assert_eq!(size(&gpu_mesh.buffers.indices), Some(16));
         assert_eq!(gpu_mesh.index_count(), 3, "whole triangles only");

@@ -264,6 +264,26 @@ impl OffscreenRenderer {
                 });
                 self.pipeline.draw(&mut pass, gpu_mesh);
             }
+            // The text over the resolved picture, at one sample.
+            {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("offscreen text"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &targets.resolve_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Load,
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                self.pipeline.draw_text(&mut pass, gpu_mesh);
+            }
             encoder.copy_texture_to_buffer(
                 wgpu::TexelCopyTextureInfo {
                     texture: &targets.resolve,
@@ -478,9 +498,11 @@ mod tests {
             height_px: 32,
             background: [0.0, 0.0, 0.0, 1.0],
             vertices: corners
-                .map(|position_px| Vertex { position_px, color })
+                .map(|position_px| Vertex::solid(position_px, color))
                 .to_vec(),
             indices: vec![0, 1, 2, 0, 2, 3],
+            glyphs: Vec::new(),
+            text_index_count: 0,
         }
     }
 

@@ -1,8 +1,5 @@
-//! Tessellation with lyon: strokes (with dashes split first), fills and glyph outlines
-//! of a [`Scene`] become one triangle [`Mesh`].
-
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, OnceLock};
+//! Tessellation with lyon: strokes (with dashes split first) and fills of a [`Scene`]
+//! become one triangle [`Mesh`], its text a quad per glyph ([`super::glyphs`]).
 
 use lyon::math::point;
 use lyon::path::Path;
@@ -14,11 +11,12 @@ use lyon::tessellation::{
 use super::color::Color;
 use super::dash::{dash_lengths_px, split_dashes};
 use super::figure::Dash;
-use super::font::{Font, PathOp, TextPlacement, font};
-use super::mesh::{Mesh, Vertex};
+use super::font::{Font, TextPlacement, font};
+use super::glyphs;
+use super::mesh::{GlyphQuad, Mesh, Vertex};
 use super::scene::{Item, Scene};
 
-/// Curve flattening tolerance in pixels (glyph outlines, round joins and caps): below
+/// Curve flattening tolerance in pixels (round joins and caps): below
 /// what the eye or the rasterizer resolves. Every frame, moving or not, and every
 /// export is flattened to it.
 const TOLERANCE_PX: f32 = 0.05;
@@ -34,98 +32,11 @@ fn polyline_path(points: &[[f64; 2]], closed: bool) -> Option<Path> {
     Some(builder.build())
 }
 
-/// A glyph filled at one size, in pixels from its pen origin (unrotated).
-struct GlyphMesh {
-    positions: Vec<[f32; 2]>,
-    indices: Vec<u32>,
-}
-
-/// Glyphs already filled, by glyph and size: a figure's text is the same few
-/// characters at a few sizes (tick labels above all), so each is filled once.
-type GlyphCache = HashMap<(u16, u64), Arc<GlyphMesh>>;
-
-/// Enough for several fonts sizes of every glyph a figure uses; past it the cache
-/// starts again rather than grow without bound.
-const GLYPH_CACHE_MAX: usize = 4096;
-
-fn glyph_cache() -> &'static Mutex<GlyphCache> {
-    static CACHE: OnceLock<Mutex<GlyphCache>> = OnceLock::new();
-    CACHE.get_or_init(|| Mutex::new(HashMap::new()))
-}
-
-fn glyph_path(font: &Font, glyph: u16, size_px: f64) -> Path {
-    let mut builder = Path::builder();
-    let mut open = false;
-    let p = |q: [f64; 2]| point(q[0] as f32, q[1] as f32);
-    font.glyph_outline(glyph, size_px, &mut |op| match op {
-        PathOp::MoveTo(a) => {
-            if open {
-                builder.end(true);
-            }
-            builder.begin(p(a));
-            open = true;
-        }
-        PathOp::LineTo(a) if open => {
-            builder.line_to(p(a));
-        }
-        PathOp::QuadTo(c, a) if open => {
-            builder.quadratic_bezier_to(p(c), p(a));
-        }
-        PathOp::CubicTo(c1, c2, a) if open => {
-            builder.cubic_bezier_to(p(c1), p(c2), p(a));
-        }
-        PathOp::Close if open => {
-            builder.end(true);
-            open = false;
-        }
-        _ => {}
-    });
-    if open {
-        builder.end(true);
-    }
-    builder.build()
-}
-
-fn glyph_mesh(
-    font: &Font,
-    filler: &mut FillTessellator,
-    glyph: u16,
-    size_px: f64,
-) -> Arc<GlyphMesh> {
-    let key = (glyph, size_px.to_bits());
-    if let Ok(cache) = glyph_cache().lock()
-        && let Some(mesh) = cache.get(&key)
-    {
-        return Arc::clone(mesh);
-    }
-    let mut buffers: VertexBuffers<[f32; 2], u32> = VertexBuffers::new();
-    // TrueType outlines wind their holes the other way: non-zero fill.
-    let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(FillRule::NonZero);
-    let mut sink = BuffersBuilder::new(&mut buffers, |v: FillVertex| v.position().to_array());
-    let path = glyph_path(font, glyph, size_px);
-    if filler.tessellate_path(&path, &options, &mut sink).is_err() {
-        // A glyph lyon cannot fill shows as a gap, not as a stray partial outline.
-        buffers.vertices.clear();
-        buffers.indices.clear();
-    }
-    let mesh = Arc::new(GlyphMesh {
-        positions: buffers.vertices,
-        indices: buffers.indices,
-    });
-    if let Ok(mut cache) = glyph_cache().lock() {
-        if cache.len() >= GLYPH_CACHE_MAX {
-            cache.clear();
-        }
-        cache.insert(key, Arc::clone(&mesh));
-    }
-    mesh
-}
-
-/// Fills placed text from the glyph cache: each glyph's triangles, rotated and moved
-/// to its place.
-fn fill_text(
-    filler: &mut FillTessellator,
+/// Places text as one quad per glyph over whole pixels, each showing its coverage
+/// bitmap ([`super::glyphs`]) in the text's colour.
+fn text_quads(
     buffers: &mut VertexBuffers<Vertex, u32>,
+    glyphs: &mut Vec<GlyphQuad>,
     font: &Font,
     placement: &TextPlacement,
     size_px: f64,
@@ -133,36 +44,63 @@ fn fill_text(
 ) {
     let rgba = color.to_f32();
     for &(glyph, origin) in &placement.glyphs {
-        let mesh = glyph_mesh(font, filler, glyph, size_px);
+        let Some(placed) =
+            glyphs::place(font, glyph, size_px, (placement.cos, placement.sin), origin)
+        else {
+            continue;
+        };
         let Ok(base) = u32::try_from(buffers.vertices.len()) else {
             return;
         };
-        buffers.vertices.extend(mesh.positions.iter().map(|p| {
-            let at = placement.map(origin, [f64::from(p[0]), f64::from(p[1])]);
-            Vertex {
-                position_px: [at[0] as f32, at[1] as f32],
-                color: rgba,
-            }
-        }));
+        let [x0, y0] = placed.top_left_px.map(|v| v as f32);
+        let (w, h) = (placed.bitmap.width as f32, placed.bitmap.height as f32);
         buffers
-            .indices
-            .extend(mesh.indices.iter().map(|i| i.saturating_add(base)));
+            .vertices
+            .extend([[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]].map(|t| Vertex {
+                position_px: [x0 + t[0], y0 + t[1]],
+                color: rgba,
+                texel: t,
+            }));
+        buffers.indices.extend([0, 1, 2, 0, 2, 3].map(|i| base + i));
+        glyphs.push(GlyphQuad {
+            first_vertex: base,
+            bitmap: placed.bitmap,
+        });
     }
 }
 
-/// Tessellates every item of `scene` in order (later items draw on top).
+/// Tessellates every item of `scene` in order (later items draw on top), text over
+/// every shape.
 pub fn tessellate(scene: &Scene) -> Mesh {
     let mut tessellator = Tessellator::default();
     let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
-    let skipped_shapes = (scene.items.iter())
-        .map(|item| tessellator.item_into(item, &mut buffers))
-        .sum();
+    let mut glyphs = Vec::new();
+    let mut skipped_shapes = 0;
+    // Shapes in the scene's order, then the text in its order (see Mesh::text_index_count).
+    let mut text: VertexBuffers<Vertex, u32> = VertexBuffers::new();
+    for item in &scene.items {
+        match item {
+            Item::Text { .. } => {
+                tessellator.item_into(item, &mut text, &mut glyphs);
+            }
+            _ => skipped_shapes += tessellator.item_into(item, &mut buffers, &mut glyphs),
+        }
+    }
+    let (shape_vertices, text_index_count) = (buffers.vertices.len(), text.indices.len());
+    let base = u32::try_from(shape_vertices).unwrap_or(u32::MAX);
+    for quad in &mut glyphs {
+        quad.first_vertex = quad.first_vertex.saturating_add(base);
+    }
+    buffers.vertices.extend(text.vertices);
+    (buffers.indices).extend(text.indices.iter().map(|i| i.saturating_add(base)));
     Mesh {
         width_px: scene.width_px,
         height_px: scene.height_px,
         background: scene.background.to_f32(),
         vertices: buffers.vertices,
         indices: buffers.indices,
+        glyphs,
+        text_index_count: u32::try_from(text_index_count).unwrap_or(0),
         skipped_shapes,
     }
 }
@@ -172,6 +110,8 @@ pub fn tessellate(scene: &Scene) -> Mesh {
 pub struct ItemMesh {
     pub vertices: Vec<Vertex>,
     pub indices: Vec<u32>,
+    /// The glyphs among the vertices.
+    pub glyphs: Vec<GlyphQuad>,
     /// 1 when the tessellator rejected the shape (drawn as nothing).
     pub skipped_shapes: usize,
 }
@@ -187,16 +127,24 @@ impl Tessellator {
     /// The triangles of one item, as [`tessellate`] makes them in a scene.
     pub fn item(&mut self, item: &Item) -> ItemMesh {
         let mut buffers: VertexBuffers<Vertex, u32> = VertexBuffers::new();
-        let skipped_shapes = self.item_into(item, &mut buffers);
+        let mut glyphs = Vec::new();
+        let skipped_shapes = self.item_into(item, &mut buffers, &mut glyphs);
         ItemMesh {
             vertices: buffers.vertices,
             indices: buffers.indices,
+            glyphs,
             skipped_shapes,
         }
     }
 
-    /// Appends `item`'s triangles to `buffers`; the number of shapes skipped.
-    fn item_into(&mut self, item: &Item, buffers: &mut VertexBuffers<Vertex, u32>) -> usize {
+    /// Appends `item`'s triangles to `buffers` (its glyphs also to `glyphs`); the
+    /// number of shapes skipped.
+    fn item_into(
+        &mut self,
+        item: &Item,
+        buffers: &mut VertexBuffers<Vertex, u32>,
+        glyphs: &mut Vec<GlyphQuad>,
+    ) -> usize {
         match item {
             Item::Stroke {
                 points,
@@ -232,9 +180,8 @@ impl Tessellator {
                         continue;
                     };
                     let drawn = without_partial_output(buffers, |buffers| {
-                        let mut sink = BuffersBuilder::new(buffers, |v: StrokeVertex| Vertex {
-                            position_px: v.position().to_array(),
-                            color: rgba,
+                        let mut sink = BuffersBuilder::new(buffers, |v: StrokeVertex| {
+                            Vertex::solid(v.position().to_array(), rgba)
                         });
                         self.stroker.tessellate_path(&path, &options, &mut sink)
                     });
@@ -256,14 +203,7 @@ impl Tessellator {
             } => {
                 if let Some(font) = font() {
                     let placement = font.place(text, *size_px, *position, *anchor, *rotation_deg);
-                    fill_text(
-                        &mut self.filler,
-                        buffers,
-                        font,
-                        &placement,
-                        *size_px,
-                        *color,
-                    );
+                    text_quads(buffers, glyphs, font, &placement, *size_px, *color);
                 }
                 0
             }
@@ -297,9 +237,8 @@ fn fill(
     let rgba = color.to_f32();
     let options = FillOptions::tolerance(TOLERANCE_PX).with_fill_rule(rule);
     without_partial_output(buffers, |buffers| {
-        let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| Vertex {
-            position_px: v.position().to_array(),
-            color: rgba,
+        let mut sink = BuffersBuilder::new(buffers, |v: FillVertex| {
+            Vertex::solid(v.position().to_array(), rgba)
         });
         filler.tessellate_path(path, &options, &mut sink)
     })
@@ -360,14 +299,23 @@ mod tests {
         );
     }
 
+    /// The ink of a mesh's text: its glyphs' coverage summed, in pixels.
+    fn ink(mesh: &Mesh) -> f64 {
+        (mesh.glyphs.iter())
+            .flat_map(|g| g.bitmap.coverage.iter())
+            .map(|&c| f64::from(c) / 255.0)
+            .sum()
+    }
+
     #[test]
-    fn fills_and_text_make_triangles() {
+    fn fills_make_triangles_and_text_a_quad_per_glyph() {
         let square = Item::Fill {
             points: vec![[10.0, 10.0], [30.0, 10.0], [30.0, 30.0], [10.0, 30.0]],
             color: Color::series(1),
         };
         let mesh = tessellate(&scene(vec![square]));
         assert!((triangle_area(&mesh) - 400.0).abs() < 1e-3);
+        assert!(mesh.glyphs.is_empty() && mesh.vertices.iter().all(|v| v.texel[0] < 0.0));
         let label = Item::Text {
             text: "o".into(),
             position: [10.0, 50.0],
@@ -377,8 +325,24 @@ mod tests {
             color: Color::BLACK,
         };
         let mesh = tessellate(&scene(vec![label]));
+        assert_eq!((mesh.triangle_count(), mesh.glyphs.len()), (2, 1));
+        // The quad covers the glyph's bitmap on whole pixels, its texels from 0.
+        let bitmap = &mesh.glyphs[0].bitmap;
+        assert_eq!(
+            triangle_area(&mesh),
+            f64::from(bitmap.width * bitmap.height)
+        );
+        assert!(
+            mesh.vertices
+                .iter()
+                .all(|v| v.position_px.map(f32::fract) == [0.0; 2])
+        );
+        assert_eq!(
+            mesh.vertices[2].texel,
+            [bitmap.width as f32, bitmap.height as f32]
+        );
         // An "o" is a ring: far less ink than its bounding box, but some.
-        let area = triangle_area(&mesh);
+        let area = ink(&mesh);
         assert!(area > 50.0 && area < 0.6 * 20.0 * 20.0, "{area}");
         assert!(
             mesh.vertices
@@ -388,7 +352,7 @@ mod tests {
     }
 
     #[test]
-    fn text_from_the_glyph_cache_keeps_its_ink_when_rotated_and_repeated() {
+    fn text_keeps_its_ink_when_rotated_and_repeated() {
         let label = |rotation_deg: f64, position: [f64; 2]| Item::Text {
             text: "x0 (m) 1250".into(),
             position,
@@ -400,20 +364,23 @@ mod tests {
         let first = tessellate(&scene(vec![label(0.0, [50.0, 50.0])]));
         let again = tessellate(&scene(vec![label(0.0, [50.0, 50.0])]));
         assert_eq!(first, again);
+        // Nine glyphs with ink (the two spaces have none).
+        assert_eq!(first.glyphs.len(), 9);
         let turned = tessellate(&scene(vec![label(-90.0, [20.0, 60.0])]));
-        let (a, b) = (triangle_area(&first), triangle_area(&turned));
-        assert!(a > 20.0 && (a - b).abs() < 1e-3 * a, "{a} {b}");
+        let (a, b) = (ink(&first), ink(&turned));
+        assert!(a > 20.0 && (a - b).abs() < 1e-2 * a, "{a} {b}");
         // Turned a quarter counter-clockwise about its anchor, the text runs up the
         // column x = 20 (its baseline there, its ink to the left of it).
         let xs = turned.vertices.iter().map(|v| f64::from(v.position_px[0]));
         let (min_x, max_x) = xs.fold((f64::MAX, f64::MIN), |(lo, hi), x| (lo.min(x), hi.max(x)));
-        assert!(min_x > 5.0 && max_x < 24.0, "{min_x} {max_x}");
-        // Two copies of the text make twice the triangles of one.
+        assert!(min_x > 5.0 && max_x <= 24.0, "{min_x} {max_x}");
+        // Two copies of the text make twice the quads of one.
         let twice = tessellate(&scene(vec![
             label(0.0, [50.0, 30.0]),
             label(0.0, [50.0, 70.0]),
         ]));
         assert_eq!(twice.triangle_count(), 2 * first.triangle_count());
+        assert_eq!(twice.glyphs.len(), 2 * first.glyphs.len());
     }
 
     #[test]
@@ -431,14 +398,22 @@ mod tests {
         ];
         let whole = tessellate(&scene(items.clone()));
         let mut tessellator = Tessellator::default();
-        let (mut vertices, mut indices) = (Vec::new(), Vec::new());
+        let (mut vertices, mut indices, mut glyphs) = (Vec::new(), Vec::new(), Vec::new());
         for item in &items {
             let one = tessellator.item(item);
             let base = vertices.len() as u32;
             vertices.extend(one.vertices);
             indices.extend(one.indices.iter().map(|i| i + base));
+            glyphs.extend(one.glyphs.into_iter().map(|g| GlyphQuad {
+                first_vertex: g.first_vertex + base,
+                ..g
+            }));
         }
-        assert!(whole.triangle_count() > 100, "{}", whole.triangle_count());
-        assert_eq!((whole.vertices, whole.indices), (vertices, indices));
+        // 23 glyphs with ink (not the five spaces).
+        assert_eq!(whole.glyphs.len(), 23);
+        assert_eq!(
+            (whole.vertices, whole.indices, whole.glyphs),
+            (vertices, indices, glyphs)
+        );
     }
 }

@@ -12,7 +12,7 @@ use eframe::wgpu;
 use super::FrameMeshes;
 use crate::app::paint_callbacks::sampled_texture_layout;
 use crate::plot::gpu::{
-    MeshBuffers, PipelineSpec, render_pipeline, uniform_buffer, uniform_layout,
+    MAIN_ENTRY_POINTS, MeshBuffers, PipelineSpec, render_pipeline, uniform_buffer, uniform_layout,
 };
 
 const SHADER: &str = include_str!("../../../shaders/egui_meshes.wgsl");
@@ -56,6 +56,7 @@ impl PainterResources {
             &PipelineSpec {
                 label: "egui meshes",
                 shader: SHADER,
+                entry_points: MAIN_ENTRY_POINTS,
                 bind_group_layouts: &[&screen_layout, &texture_layout],
                 vertex: Some(wgpu::VertexBufferLayout {
                     array_stride: size_of::<epaint::Vertex>() as wgpu::BufferAddress,

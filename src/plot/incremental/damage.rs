@@ -7,6 +7,7 @@ use std::hash::{Hash, Hasher};
 use std::sync::Arc;
 
 use crate::plot::color::Color;
+use crate::plot::gpu::Shading;
 use crate::plot::scene::{Anchor, Item, Scene};
 use crate::plot::tessellate::{ItemMesh, Tessellator};
 
@@ -58,8 +59,9 @@ impl PxRect {
 pub struct PlacedMesh {
     pub mesh: ItemMesh,
     pub bounds: Option<[f32; 4]>,
-    /// Every vertex fully opaque: drawn without blending, to the same pixels.
-    pub opaque: bool,
+    /// Glyphs (text), opaque (every vertex alpha 1: drawn without blending, to the
+    /// same pixels) or blended.
+    pub shading: Shading,
 }
 
 impl PlacedMesh {
@@ -72,11 +74,18 @@ impl PlacedMesh {
             }
             [b[0] - 1.0, b[1] - 1.0, b[2] + 1.0, b[3] + 1.0]
         });
-        let opaque = mesh.vertices.iter().all(|v| v.color[3] >= 1.0);
+        // A glyph's quad is blended by its coverage whatever its colour.
+        let shading = if !mesh.glyphs.is_empty() {
+            Shading::Glyphs
+        } else if mesh.vertices.iter().all(|v| v.color[3] >= 1.0) {
+            Shading::Opaque
+        } else {
+            Shading::Blended
+        };
         Self {
             mesh,
             bounds,
-            opaque,
+            shading,
         }
     }
 }
@@ -351,7 +360,7 @@ impl Tiles {
 }
 
 /// `rects` joined pairwise, the pair whose bounding box adds the least area first,
-/// until at most [`MAX_RECTS`] are left.
+/// until at most [`MAX_RECTS`] are left (a joined one may overlap others).
 fn merged(mut rects: Vec<PxRect>) -> Vec<PxRect> {
     let union = |a: &PxRect, b: &PxRect| PxRect {
         x0: a.x0.min(b.x0),
@@ -377,6 +386,42 @@ fn merged(mut rects: Vec<PxRect>) -> Vec<PxRect> {
         rects[i] = joined;
     }
     rects
+}
+
+/// The pixels of `rects` as rectangles that share none: bands between successive
+/// rectangle edges in y, each cut where the rectangles crossing it start and end in x.
+/// For drawing what must be blended once a pixel (the text) over overlapping ones.
+pub fn disjoint(rects: &[PxRect]) -> Vec<PxRect> {
+    let mut edges: Vec<u32> = rects.iter().flat_map(|r| [r.y0, r.y1]).collect();
+    edges.sort_unstable();
+    edges.dedup();
+    let mut out: Vec<PxRect> = Vec::new();
+    for band in edges.windows(2) {
+        let (y0, y1) = (band[0], band[1]);
+        let mut spans: Vec<(u32, u32)> = (rects.iter())
+            .filter(|r| r.y0 <= y0 && r.y1 >= y1)
+            .map(|r| (r.x0, r.x1))
+            .collect();
+        spans.sort_unstable();
+        let mut joined: Vec<(u32, u32)> = Vec::new();
+        for (x0, x1) in spans {
+            match joined.last_mut() {
+                Some(last) if x0 <= last.1 => last.1 = last.1.max(x1),
+                _ => joined.push((x0, x1)),
+            }
+        }
+        for (x0, x1) in joined {
+            // The band below continues one above of the same span: grow it.
+            match out
+                .iter_mut()
+                .find(|r| r.y1 == y0 && (r.x0, r.x1) == (x0, x1))
+            {
+                Some(r) => r.y1 = y1,
+                None => out.push(PxRect { x0, y0, x1, y1 }),
+            }
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -412,6 +457,33 @@ mod tests {
             rotation_deg: 0.0,
             color: Color::BLACK,
         }
+    }
+
+    #[test]
+    fn overlapping_rectangles_become_ones_that_share_no_pixel_and_cover_the_same() {
+        let r = |x0, y0, x1, y1| PxRect { x0, y0, x1, y1 };
+        let rects = [
+            r(0, 0, 32, 32),
+            r(16, 16, 64, 48),
+            r(48, 0, 80, 16),
+            r(0, 40, 8, 64),
+        ];
+        let parts = disjoint(&rects);
+        let inside = |set: &[PxRect], x: u32, y: u32| {
+            set.iter()
+                .filter(|q| q.x0 <= x && x < q.x1 && q.y0 <= y && y < q.y1)
+                .count()
+        };
+        for y in 0..70 {
+            for x in 0..90 {
+                let covered = usize::from(inside(&rects, x, y) > 0);
+                assert_eq!(inside(&parts, x, y), covered, "pixel ({x}, {y})");
+            }
+        }
+        // Bands of the same span grow into one rectangle: the first square's top half
+        // stays whole.
+        assert!(parts.contains(&r(0, 0, 32, 16)), "{parts:?}");
+        assert_eq!(disjoint(&[r(0, 0, 16, 16)]), vec![r(0, 0, 16, 16)]);
     }
 
     #[test]

@@ -21,6 +21,8 @@
 //! nothing rasterized outside the rectangles' bounds (a scissor), and opaque items
 //! drawn without blending (a blend reads and mixes every sample it covers).
 
+use std::sync::Arc;
+
 mod damage;
 mod resolve;
 #[cfg(test)]
@@ -29,8 +31,8 @@ mod tests;
 use damage::{Change, Picture, PxRect};
 use resolve::Resolve;
 
-use super::gpu::{GpuMesh, PlotPipeline};
-use super::mesh::{Mesh, Vertex};
+use super::gpu::{GpuMesh, PlotPipeline, Shading};
+use super::mesh::{GlyphQuad, Mesh, Vertex};
 use super::scene::Scene;
 use super::tessellate::Tessellator;
 
@@ -152,6 +154,9 @@ impl IncrementalTarget {
             background: scene.background.to_f32(),
             vertices: frame.vertices,
             indices: frame.indices,
+            glyphs: frame.glyphs,
+            // Drawn run by run below, each with its own shading.
+            text_index_count: 0,
             skipped_shapes: 0,
         };
         match &mut self.gpu {
@@ -196,9 +201,9 @@ impl IncrementalTarget {
                 bounds.x1 - bounds.x0,
                 bounds.y1 - bounds.y0,
             );
-            for (indices, opaque) in &frame.runs {
+            for (indices, shading) in &frame.runs {
                 self.pipeline
-                    .draw_run(&mut pass, gpu, indices.clone(), *opaque);
+                    .draw_run(&mut pass, gpu, indices.clone(), *shading);
             }
         }
         match &targets.resolve_from {
@@ -211,6 +216,29 @@ impl IncrementalTarget {
                 &rects,
             ),
             None => copy_rects(&mut encoder, &targets.canvas, &targets.shown, &rects),
+        }
+        if !frame.text_runs.is_empty() {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("quadrant plot text"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.shown_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Load,
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            for (indices, r) in &frame.text_runs {
+                pass.set_scissor_rect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+                self.pipeline
+                    .draw_run(&mut pass, gpu, indices.clone(), Shading::Glyphs);
+            }
         }
         queue.submit([encoder.finish()]);
         resized
@@ -317,21 +345,24 @@ fn copy_rects(
 struct FrameMesh {
     vertices: Vec<Vertex>,
     indices: Vec<u32>,
-    /// Successive ranges of `indices`, each all opaque (true) or not.
-    runs: Vec<(std::ops::Range<u32>, bool)>,
+    glyphs: Vec<GlyphQuad>,
+    /// Successive ranges of `indices`, the shapes', each with its shading.
+    runs: Vec<(std::ops::Range<u32>, Shading)>,
+    /// Then the text's, each with the rectangle it is drawn in.
+    text_runs: Vec<(std::ops::Range<u32>, PxRect)>,
 }
 
 impl FrameMesh {
-    /// Takes the indices added since the last run into a run of `opaque` triangles
-    /// (the last run, where it is of the same kind).
-    fn run(&mut self, opaque: bool) {
+    /// Takes the indices added since the last run into a run of `shading` (the last
+    /// run, where it is of the same kind).
+    fn run(&mut self, shading: Shading) {
         let end = self.indices.len() as u32;
         match self.runs.last_mut() {
-            Some((range, same)) if *same == opaque => range.end = end,
+            Some((range, same)) if *same == shading => range.end = end,
             _ => {
                 let start = self.runs.last().map_or(0, |(r, _)| r.end);
                 if start < end {
-                    self.runs.push((start..end, opaque));
+                    self.runs.push((start..end, shading));
                 }
             }
         }
@@ -340,32 +371,35 @@ impl FrameMesh {
 
 /// The triangles to draw for `rects`: of every item that touches one, each triangle
 /// whose box (a pixel wider each way) touches one; every triangle for a whole redraw.
-/// Items whose vertices are all opaque go in runs drawn without blending.
+/// Items whose vertices are all opaque go in runs drawn without blending, text in
+/// runs of glyphs.
 fn frame_mesh(picture: &Picture, rects: &[PxRect], full: bool, background: [f32; 4]) -> FrameMesh {
     let mut frame = FrameMesh {
         vertices: Vec::new(),
         indices: Vec::new(),
+        glyphs: Vec::new(),
         runs: Vec::new(),
+        text_runs: Vec::new(),
     };
     if !full {
         for r in rects {
             let base = frame.vertices.len() as u32;
             let (x0, y0, x1, y1) = (r.x0 as f32, r.y0 as f32, r.x1 as f32, r.y1 as f32);
-            frame
-                .vertices
-                .extend([[x0, y0], [x1, y0], [x1, y1], [x0, y1]].map(|p| Vertex {
-                    position_px: p,
-                    color: background,
-                }));
+            frame.vertices.extend(
+                [[x0, y0], [x1, y0], [x1, y1], [x0, y1]].map(|p| Vertex::solid(p, background)),
+            );
             frame.indices.extend([0, 1, 2, 0, 2, 3].map(|i| base + i));
         }
         // The background is opaque here (a translucent one redraws everything).
-        frame.run(true);
+        frame.run(Shading::Opaque);
     }
     for kept in &picture.items {
         let Some(bounds) = &kept.mesh.bounds else {
             continue;
         };
+        if kept.mesh.shading == Shading::Glyphs {
+            continue;
+        }
         let under: Vec<&PxRect> = rects.iter().filter(|r| r.touches(bounds)).collect();
         if under.is_empty() {
             continue;
@@ -392,7 +426,35 @@ fn frame_mesh(picture: &Picture, rects: &[PxRect], full: bool, background: [f32;
                 .indices
                 .extend(triangle.iter().map(|i| i.saturating_add(base)));
         }
-        frame.run(kept.mesh.opaque);
+        frame.run(kept.mesh.shading);
+    }
+    // The text, rectangle by rectangle, each drawn scissored to its rectangle: over
+    // rectangles that share no pixel, so that no pixel's text is blended twice.
+    let mut text_base: Vec<Option<u32>> = vec![None; picture.items.len()];
+    for rect in &damage::disjoint(rects) {
+        let start = frame.indices.len() as u32;
+        for (kept, base) in picture.items.iter().zip(&mut text_base) {
+            let mesh = &kept.mesh;
+            if mesh.shading != Shading::Glyphs || !mesh.bounds.is_some_and(|b| rect.touches(&b)) {
+                continue;
+            }
+            let base = *base.get_or_insert_with(|| {
+                let base = frame.vertices.len() as u32;
+                frame.vertices.extend_from_slice(&mesh.mesh.vertices);
+                frame
+                    .glyphs
+                    .extend(mesh.mesh.glyphs.iter().map(|g| GlyphQuad {
+                        first_vertex: g.first_vertex.saturating_add(base),
+                        bitmap: Arc::clone(&g.bitmap),
+                    }));
+                base
+            });
+            (frame.indices).extend(mesh.mesh.indices.iter().map(|i| i.saturating_add(base)));
+        }
+        let end = frame.indices.len() as u32;
+        if start < end {
+            frame.text_runs.push((start..end, *rect));
+        }
     }
     frame
 }

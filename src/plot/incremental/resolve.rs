@@ -6,7 +6,7 @@ use wgpu::util::DeviceExt;
 
 use super::FORMAT;
 use super::damage::PxRect;
-use crate::plot::gpu::{PipelineSpec, render_pipeline};
+use crate::plot::gpu::{MAIN_ENTRY_POINTS, PipelineSpec, render_pipeline};
 
 const SHADER: &str = include_str!("../../../shaders/resolve.wgsl");
 
@@ -37,6 +37,7 @@ impl Resolve {
             &PipelineSpec {
                 label: "quadrant plot resolve",
                 shader: SHADER,
+                entry_points: MAIN_ENTRY_POINTS,
                 bind_group_layouts: &[&layout],
                 vertex: Some(wgpu::VertexBufferLayout {
                     array_stride: std::mem::size_of::<[f32; 2]>() as wgpu::BufferAddress,

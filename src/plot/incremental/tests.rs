@@ -180,13 +180,20 @@ fn moving_against_paused(scenes: &[Scene]) -> f64 {
     }
     assert_eq!(differing, 0, "pixels that differ by more than 2 of 255");
 
-    // The comparison sees the old shortcut's defect: one sample a pixel loses
-    // strokes of the thin face's letters.
-    if samples > 1 {
-        let one_sample = whole(&renderer, last, 1);
-        let old = compare_text(last, &one_sample, &paused);
-        assert!(old.max_difference > 100 && !old.faint.is_empty(), "{old:?}");
-    }
+    // The comparison sees glyphs that are not drawn: the same instant with every other
+    // label left out.
+    let mut labels = 0;
+    let mut sparse = last.clone();
+    sparse.items.retain(|item| {
+        labels += usize::from(matches!(item, Item::Text { .. }));
+        !matches!(item, Item::Text { .. }) || labels % 2 == 0
+    });
+    let lacking = whole(&renderer, &sparse, samples);
+    let missing = compare_text(last, &lacking, &paused);
+    assert!(
+        missing.max_difference > 100 && missing.faint.len() > comparison.glyphs / 4,
+        "{missing:?}"
+    );
     redrawn / (scenes.len() - 1) as f64
 }
 
