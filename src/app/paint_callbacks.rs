@@ -69,6 +69,7 @@ pub fn sampled_texture_layout(device: &wgpu::Device, label: &str) -> wgpu::BindG
 pub fn install(render_state: &RenderState, sample_count: u32) {
     let device = &render_state.device;
     let samples = sample_count.max(1);
+    // The blit loads texels (shaders/blit.wgsl): the layout's sampler goes unused.
     let blit_layout = sampled_texture_layout(device, "plot blit layout");
     let blit = render_pipeline(
         device,
