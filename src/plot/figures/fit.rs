@@ -39,9 +39,9 @@ pub fn correlation_panel(keys: &[String], correlation: &[Vec<f64>]) -> Panel {
         .map(|(i, k)| ((n - i) as f64, k.clone()))
         .collect();
     let mut panel = Panel::new(
-        format!(
-            "Correlations of the estimates (blue -1, red +1; warned above {CORRELATION_WARNING})"
-        ),
+        // Short enough for one line in the app's narrow column: a second line would
+        // take the map's rows the height their names need.
+        format!("Correlations (blue -1, red +1; warned above {CORRELATION_WARNING})"),
         x,
         y,
     );
@@ -90,7 +90,7 @@ pub fn residual_panels(fit: &Fit) -> Vec<Panel> {
             let (unit, _) = r.signal.display();
             let mut panel = Panel::new(
                 format!(
-                    "{} residual, measured - fitted: RMS {} {unit} (start {})",
+                    "{} residual: RMS {} {unit} (start {})",
                     r.signal.key(),
                     significant(r.fitted_rms),
                     significant(r.start_rms)
