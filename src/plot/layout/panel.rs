@@ -105,10 +105,11 @@ pub(super) fn draw_panel(
     for arrow in &panel.arrows {
         draw_arrow(items, placed, arrow.from, arrow.to, &arrow.style, s);
         let tail = placed.to_px(arrow.from);
+        // Baseline clear of a level arrow's head (4 px either side of its line).
         text(
             items,
             &arrow.label,
-            [tail[0] + 4.0 * s, tail[1] - 4.0 * s],
+            [tail[0] + 4.0 * s, tail[1] - 7.0 * s],
             m.tick_px,
             Anchor::Start,
             0.0,
