@@ -58,7 +58,10 @@ pub fn to_svg(scene: &Scene) -> String {
         scene.background.hex()
     ));
     out.push('\n');
-    for item in &scene.items {
+    // Text over every shape, as the raster outputs draw it (see Mesh::text_index_count).
+    let is_text = |item: &&Item| matches!(item, Item::Text { .. });
+    let shapes = scene.items.iter().filter(|i| !is_text(i));
+    for item in shapes.chain(scene.items.iter().filter(is_text)) {
         match item {
             Item::Stroke {
                 points: pts,
@@ -179,5 +182,31 @@ mod tests {
             .find(|n| n.has_tag_name("polygon"))
             .unwrap();
         assert_eq!(fill.attribute("fill-opacity"), Some("0.5"));
+    }
+
+    #[test]
+    fn text_is_written_over_the_shapes_whatever_their_order() {
+        let label = Item::Text {
+            text: "x0 (m)".into(),
+            position: [10.0, 20.0],
+            size_px: 13.0,
+            anchor: Anchor::Start,
+            rotation_deg: 0.0,
+            color: Color::AXIS,
+        };
+        let patch = Item::Fill {
+            points: vec![[0.0, 0.0], [50.0, 0.0], [50.0, 30.0]],
+            color: Color::series(1),
+        };
+        let svg = to_svg(&Scene {
+            width_px: 60,
+            height_px: 40,
+            background: Color::WHITE,
+            items: vec![label, patch],
+        });
+        let (Some(text), Some(polygon)) = (svg.find("<text"), svg.find("<polygon")) else {
+            panic!("{svg}");
+        };
+        assert!(polygon < text, "{svg}");
     }
 }
