@@ -4,7 +4,7 @@
 use std::fmt::Display;
 use std::sync::mpsc;
 
-use super::gpu::{GpuMesh, PlotPipeline};
+use super::gpu::{GpuMesh, PlotPipeline, over_picture};
 use super::mesh::Mesh;
 
 /// The format rendered to: 8-bit, no sRGB conversion, so colours pass through unchanged.
@@ -266,22 +266,7 @@ impl OffscreenRenderer {
             }
             // The text over the resolved picture, at one sample.
             {
-                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("offscreen text"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &targets.resolve_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Load,
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
+                let mut pass = over_picture(&mut encoder, "offscreen text", &targets.resolve_view);
                 self.pipeline.draw_text(&mut pass, gpu_mesh);
             }
             encoder.copy_texture_to_buffer(

@@ -31,7 +31,7 @@ mod tests;
 use damage::{Change, Picture, PxRect};
 use resolve::Resolve;
 
-use super::gpu::{GpuMesh, PlotPipeline, Shading};
+use super::gpu::{GpuMesh, PlotPipeline, Shading, over_picture};
 use super::mesh::{GlyphQuad, Mesh, Vertex};
 use super::scene::Scene;
 use super::tessellate::Tessellator;
@@ -218,22 +218,7 @@ impl IncrementalTarget {
             None => copy_rects(&mut encoder, &targets.canvas, &targets.shown, &rects),
         }
         if !frame.text_runs.is_empty() {
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("quadrant plot text"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.shown_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+            let mut pass = over_picture(&mut encoder, "quadrant plot text", &targets.shown_view);
             for (indices, r) in &frame.text_runs {
                 pass.set_scissor_rect(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
                 self.pipeline

@@ -6,7 +6,7 @@ use wgpu::util::DeviceExt;
 
 use super::FORMAT;
 use super::damage::PxRect;
-use crate::plot::gpu::{MAIN_ENTRY_POINTS, PipelineSpec, render_pipeline};
+use crate::plot::gpu::{MAIN_ENTRY_POINTS, PipelineSpec, over_picture, render_pipeline};
 
 const SHADER: &str = include_str!("../../../shaders/resolve.wgsl");
 
@@ -101,22 +101,7 @@ impl Resolve {
             contents: bytemuck::cast_slice(&corners),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("quadrant plot resolve"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: shown,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Load,
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
+        let mut pass = over_picture(encoder, "quadrant plot resolve", shown);
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, canvas, &[]);
         pass.set_vertex_buffer(0, vertices.slice(..));
