@@ -17,6 +17,11 @@
 //! same path (cleared, everything drawn, every pixel resolved), so a kept frame
 //! equals a fresh one; and an export's (`tests.rs` checks both).
 //!
+//! The text is not in the canvas: as an export does, each frame draws it at one sample
+//! over the picture shown once its rectangles are resolved, the glyphs that touch a
+//! rectangle scissored to it, the rectangles first cut so that none shares a pixel
+//! with another (a pixel's text is blended once, over its fresh resolve).
+//!
 //! What it saves on a software rasterizer: no clear or resolve of the whole canvas,
 //! nothing rasterized outside the rectangles' bounds (a scissor), and opaque items
 //! drawn without blending (a blend reads and mixes every sample it covers).
@@ -356,8 +361,8 @@ impl FrameMesh {
 
 /// The triangles to draw for `rects`: of every item that touches one, each triangle
 /// whose box (a pixel wider each way) touches one; every triangle for a whole redraw.
-/// Items whose vertices are all opaque go in runs drawn without blending, text in
-/// runs of glyphs.
+/// Items whose vertices are all opaque go in runs drawn without blending; the text
+/// comes last, a run for each rectangle it is drawn in.
 fn frame_mesh(picture: &Picture, rects: &[PxRect], full: bool, background: [f32; 4]) -> FrameMesh {
     let mut frame = FrameMesh {
         vertices: Vec::new(),
