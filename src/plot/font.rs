@@ -1,6 +1,6 @@
-//! Text as geometry: glyph outlines of the bundled Ubuntu Light face (shipped by
-//! `epaint_default_fonts`, as egui uses it), laid out along a baseline, so that the
-//! tessellator fills text like any other shape and the GPU needs no glyph atlas.
+//! Text's geometry: glyph outlines of the bundled Ubuntu Light face (shipped by
+//! `epaint_default_fonts`, as egui uses it), laid out along a baseline; the layout
+//! measures text with it and [`super::glyphs`] rasterizes its outlines.
 
 use std::sync::OnceLock;
 
