@@ -14,8 +14,9 @@ use eframe::egui;
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, RenderState, ScreenDescriptor};
 use eframe::wgpu;
 
-use crate::plot::gpu::{GpuMesh, MAIN_ENTRY_POINTS, PipelineSpec, PlotPipeline, render_pipeline};
+use crate::plot::gpu::{GpuMesh, PlotPipeline};
 use crate::plot::mesh::Mesh;
+use crate::plot::pipelines::{MAIN_ENTRY_POINTS, PipelineSpec, render_pipeline};
 
 const BLIT_SHADER: &str = include_str!("../../shaders/blit.wgsl");
 

@@ -19,6 +19,7 @@ pub mod incremental;
 pub mod layout;
 pub mod mesh;
 pub mod offscreen;
+pub mod pipelines;
 pub mod png_export;
 pub mod scene;
 pub mod simplify;

@@ -4,8 +4,9 @@
 use std::fmt::Display;
 use std::sync::mpsc;
 
-use super::gpu::{GpuMesh, PlotPipeline, over_picture};
+use super::gpu::{GpuMesh, PlotPipeline};
 use super::mesh::Mesh;
+use super::pipelines::over_picture;
 
 /// The format rendered to: 8-bit, no sRGB conversion, so colours pass through unchanged.
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;

@@ -11,7 +11,7 @@ use eframe::wgpu;
 
 use super::FrameMeshes;
 use crate::app::paint_callbacks::sampled_texture_layout;
-use crate::plot::gpu::{
+use crate::plot::pipelines::{
     MAIN_ENTRY_POINTS, MeshBuffers, PipelineSpec, render_pipeline, uniform_buffer, uniform_layout,
 };
 

@@ -36,8 +36,9 @@ mod tests;
 use damage::{Change, Picture, PxRect};
 use resolve::Resolve;
 
-use super::gpu::{GpuMesh, PlotPipeline, Shading, over_picture};
+use super::gpu::{GpuMesh, PlotPipeline, Shading};
 use super::mesh::{GlyphQuad, Mesh, Vertex};
+use super::pipelines::over_picture;
 use super::scene::Scene;
 use super::tessellate::Tessellator;
 

@@ -6,7 +6,7 @@ use wgpu::util::DeviceExt;
 
 use super::FORMAT;
 use super::damage::PxRect;
-use crate::plot::gpu::{MAIN_ENTRY_POINTS, PipelineSpec, over_picture, render_pipeline};
+use crate::plot::pipelines::{MAIN_ENTRY_POINTS, PipelineSpec, over_picture, render_pipeline};
 
 const SHADER: &str = include_str!("../../../shaders/resolve.wgsl");
 
