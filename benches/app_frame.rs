@@ -1,6 +1,7 @@
 //! Frame time of the app while a slider is dragged, at 1280x800 on the wgpu device
 //! that egui_kittest creates (lavapipe on a machine without a GPU), with egui's renderer
-//! set up as the real window sets it up (`quadrant::app::renderer_options`).
+//! set up as the real window sets it up (`quadrant::app::renderer_options`, and the
+//! format lavapipe gives an X11 window, `Bgra8Unorm`).
 //!
 //! The mouse button is held down, as in a drag, and each frame moves the rudder's lift
 //! gain k_LR a little, runs the egui pass (figures rebuilt, laid out, tessellated and
@@ -17,13 +18,15 @@
 //! Run: cargo bench --bench app_frame
 
 use std::iter::once;
+use std::sync::Arc;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use eframe::egui;
-use eframe::egui_wgpu::{RenderState, ScreenDescriptor};
+use eframe::egui::mutex::RwLock;
+use eframe::egui_wgpu::{RenderState, Renderer, ScreenDescriptor};
 use eframe::wgpu;
 use egui_kittest::Harness;
-use egui_kittest::wgpu::WgpuTestRenderer;
+use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 use quadrant::app::views::View;
 use quadrant::app::{GuiOptions, QuadrantApp, renderer_options};
 use quadrant::maneuver::Maneuver;
@@ -40,7 +43,7 @@ fn harness(view: View) -> Harness<'static, QuadrantApp> {
     let app = QuadrantApp::from_options(&options).unwrap_or_else(|e| panic!("{e}"));
     let mut harness = Harness::builder()
         .with_size(egui::vec2(SIZE_PX[0] as f32, SIZE_PX[1] as f32))
-        .renderer(WgpuTestRenderer::with_render_options(renderer_options()))
+        .renderer(WgpuTestRenderer::from_render_state(window_render_state()))
         .build_eframe(move |cc| app.attach(cc));
     harness.state_mut().session.wait();
     harness.run_steps(3);
@@ -58,6 +61,20 @@ fn harness(view: View) -> Harness<'static, QuadrantApp> {
     });
     harness.step();
     harness
+}
+
+/// egui_kittest's device with egui's renderer set up for the format of the window
+/// the app gets from lavapipe under X11, `Bgra8Unorm` (a headless render state would
+/// be `Rgba8Unorm`, which lavapipe draws by other, slower paths).
+fn window_render_state() -> RenderState {
+    let mut render_state = create_render_state(default_wgpu_setup(), renderer_options());
+    render_state.target_format = wgpu::TextureFormat::Bgra8Unorm;
+    render_state.renderer = Arc::new(RwLock::new(Renderer::new(
+        &render_state.device,
+        render_state.target_format,
+        renderer_options(),
+    )));
+    render_state
 }
 
 /// The window's surface (a render target of its size and format) and, as eframe

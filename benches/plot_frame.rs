@@ -27,6 +27,9 @@ use quadrant::ship::convert::telegraph;
 use quadrant::ship::io::bundled_tanker;
 
 const PLOT_PX: [u32; 2] = [960, 700];
+/// The plot textures' format in the app's window on lavapipe under X11
+/// (`app::paint_callbacks::plot_texture_format` of its `Bgra8Unorm`).
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Bgra8Unorm;
 
 /// A Live session hard to starboard at x60, 200 s in.
 fn live_session() -> LiveRun {
@@ -87,7 +90,7 @@ fn plot_frames(c: &mut Criterion) {
     group.bench_function("live, figure laid out", |b| {
         b.iter(|| black_box(layout_scaled(&figure, PLOT_PX[0], PLOT_PX[1], Some(1.0))))
     });
-    let mut target = IncrementalTarget::new(device, samples);
+    let mut target = IncrementalTarget::new(device, samples, FORMAT);
     let scenes: Vec<Scene> = (0..60)
         .map(|_| layout_scaled(&live_frame(&mut live), PLOT_PX[0], PLOT_PX[1], Some(1.0)).scene)
         .collect();
@@ -126,7 +129,7 @@ fn plot_frames(c: &mut Criterion) {
     let scenes: Vec<Scene> = (0..60)
         .map(|_| layout_row_scaled(&playback(), PLOT_PX[0], PLOT_PX[1], Some(1.0)).scene)
         .collect();
-    let mut target = IncrementalTarget::new(device, samples);
+    let mut target = IncrementalTarget::new(device, samples, FORMAT);
     let mut frame = 0;
     group.bench_function("playback, drawn into the kept picture", |b| {
         b.iter(|| {
@@ -186,7 +189,7 @@ fn cpu_per_frame(c: &mut Criterion) {
         })
         .collect();
     for (name, scenes) in [("live", live_scenes), ("playback", playback_scenes)] {
-        let mut target = IncrementalTarget::new(device, renderer.sample_count());
+        let mut target = IncrementalTarget::new(device, renderer.sample_count(), FORMAT);
         let finish = || {
             if let Err(e) = device.poll(wgpu::PollType::wait_indefinitely()) {
                 panic!("the frame did not finish: {e}");

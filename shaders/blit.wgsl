@@ -1,32 +1,41 @@
-// Copies a plot texture onto the area egui gave a paint callback: one triangle that
-// covers the viewport (egui sets the viewport to the callback's rect), texel for
-// pixel. A flat shader like this costs a software rasterizer a few ns a pixel, where
-// egui's own image shader costs some 60; loading the texel rather than filtering
-// four gives the same colour (the texture has the viewport's size, so each pixel's
-// centre is a texel's) for less.
+// Copies a plot texture onto the area egui gave a paint callback: a quad that covers
+// the viewport (egui sets the viewport to the callback's rect), texel for pixel.
+//
+// Written so that Mesa's llvmpipe (lavapipe) takes its "linear" path for it, which
+// copies rows of texels instead of running a shader for each pixel, several times
+// faster (docs/performance.md, "The plot's copy into the window").
+// What that path asks (Mesa 22.3, lp_state_fs_analysis.c and lp_state_fs.c): the
+// colour is one texture sample whose coordinate is taken straight from an
+// interpolated input's components (hence the vec4 varying read as .xy), a 2D
+// texture in the target's format, nearest filtering, no blending, one sample, and
+// a B8G8R8A8 or B8G8R8X8 target. Other rasterizers draw the same pixels: the texture
+// has the viewport's size, so each pixel's centre falls on a texel's centre.
 
 @group(0) @binding(0)
 var plot: texture_2d<f32>;
+@group(0) @binding(1)
+var nearest: sampler;
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-    @location(0) uv: vec2<f32>,
+    @location(0) uv: vec4<f32>,
 }
 
 @vertex
 fn vs_main(@builtin(vertex_index) index: u32) -> VertexOut {
-    // (0,0), (2,0), (0,2) in uv: a triangle whose inside holds the unit square.
-    let uv = vec2<f32>(f32((index << 1u) & 2u), f32(index & 2u));
+    // Two triangles, (0,0) (1,0) (0,1) and (1,0) (1,1) (0,1), in uv.
+    let corner = array<vec2<f32>, 6>(
+        vec2<f32>(0.0, 0.0), vec2<f32>(1.0, 0.0), vec2<f32>(0.0, 1.0),
+        vec2<f32>(1.0, 0.0), vec2<f32>(1.0, 1.0), vec2<f32>(0.0, 1.0),
+    );
+    let uv = corner[index];
     var out: VertexOut;
     out.clip = vec4<f32>(uv.x * 2.0 - 1.0, 1.0 - uv.y * 2.0, 0.0, 1.0);
-    out.uv = uv;
+    out.uv = vec4<f32>(uv, 0.0, 1.0);
     return out;
 }
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-    let size = vec2<f32>(textureDimensions(plot));
-    let last = vec2<i32>(size) - 1;
-    let at = clamp(vec2<i32>(floor(in.uv * size)), vec2<i32>(0), last);
-    return textureLoad(plot, at, 0);
+    return textureSample(plot, nearest, in.uv.xy);
 }

@@ -13,10 +13,9 @@ fn vs_main(@location(0) ndc: vec2<f32>) -> @builtin(position) vec4<f32> {
 @fragment
 fn fs_main(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let pixel = vec2<i32>(floor(position.xy));
-    let samples = textureNumSamples(canvas);
-    var sum = vec4<f32>(0.0);
-    for (var i = 0u; i < samples; i = i + 1u) {
-        sum = sum + textureLoad(canvas, pixel, i32(i));
-    }
-    return sum / f32(samples);
+    // The samples' sum, written out for the pipeline's sample count
+    // (incremental/resolve.rs): lavapipe runs a loop over textureNumSamples far
+    // slower (docs/performance.md), and this is the same sum in the same order.
+    let sum = SUM_OF_SAMPLES;
+    return sum / SAMPLE_COUNT.0;
 }

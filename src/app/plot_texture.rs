@@ -22,7 +22,11 @@ pub struct PlotTexture {
 impl PlotTexture {
     pub fn new(render_state: &RenderState) -> Self {
         Self {
-            target: IncrementalTarget::new(&render_state.device, SAMPLES),
+            target: IncrementalTarget::new(
+                &render_state.device,
+                SAMPLES,
+                paint_callbacks::plot_texture_format(render_state.target_format),
+            ),
             key: unique_key(),
         }
     }

@@ -42,7 +42,8 @@ use super::pipelines::over_picture;
 use super::scene::Scene;
 use super::tessellate::Tessellator;
 
-/// The format drawn to: 8-bit, no sRGB conversion, as the offscreen renderer's.
+/// The format drawn to unless told otherwise: 8-bit, no sRGB conversion, as the
+/// offscreen renderer's.
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// What the last [`IncrementalTarget::draw`] redrew.
@@ -83,11 +84,13 @@ pub struct IncrementalTarget {
 }
 
 impl IncrementalTarget {
-    /// `sample_count` 4 for the plots' anti-aliasing (1 where the adapter cannot).
-    pub fn new(device: &wgpu::Device, sample_count: u32) -> Self {
+    /// `sample_count` 4 for the plots' anti-aliasing (1 where the adapter cannot);
+    /// `format` that of the textures, 8-bit and not sRGB ([`FORMAT`] or its BGRA
+    /// twin, which the window that shows them may want).
+    pub fn new(device: &wgpu::Device, sample_count: u32, format: wgpu::TextureFormat) -> Self {
         Self {
-            pipeline: PlotPipeline::new(device, FORMAT, sample_count).with_opaque(device),
-            resolve: Resolve::new(device),
+            pipeline: PlotPipeline::new(device, format, sample_count).with_opaque(device),
+            resolve: Resolve::new(device, format, sample_count),
             targets: None,
             gpu: None,
             picture: None,
@@ -126,7 +129,7 @@ impl IncrementalTarget {
             self.targets = Some(Targets::new(
                 device,
                 size,
-                self.pipeline.sample_count(),
+                (self.pipeline.target_format(), self.pipeline.sample_count()),
                 &self.resolve,
             ));
             self.picture = None;
@@ -237,7 +240,12 @@ impl IncrementalTarget {
 }
 
 impl Targets {
-    fn new(device: &wgpu::Device, size: (u32, u32), samples: u32, resolve: &Resolve) -> Self {
+    fn new(
+        device: &wgpu::Device,
+        size: (u32, u32),
+        (format, samples): (wgpu::TextureFormat, u32),
+        resolve: &Resolve,
+    ) -> Self {
         let texture = |samples, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("quadrant plot"),
@@ -249,7 +257,7 @@ impl Targets {
                 mip_level_count: 1,
                 sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
-                format: FORMAT,
+                format,
                 usage,
                 view_formats: &[],
             })

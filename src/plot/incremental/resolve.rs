@@ -4,7 +4,6 @@
 
 use wgpu::util::DeviceExt;
 
-use super::FORMAT;
 use super::damage::PxRect;
 use crate::plot::pipelines::{MAIN_ENTRY_POINTS, PipelineSpec, over_picture, render_pipeline};
 
@@ -12,13 +11,25 @@ const SHADER: &str = include_str!("../../../shaders/resolve.wgsl");
 
 const ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x2];
 
+/// The resolve shader for a canvas of `samples` per pixel: its samples summed one by
+/// one from the first, as a loop would, then divided by their count.
+fn shader(samples: u32) -> String {
+    let loads: Vec<String> = (0..samples.max(1))
+        .map(|i| format!("textureLoad(canvas, pixel, {i})"))
+        .collect();
+    SHADER
+        .replace("SUM_OF_SAMPLES", &loads.join(" + "))
+        .replace("SAMPLE_COUNT", &samples.max(1).to_string())
+}
+
 pub struct Resolve {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
 }
 
 impl Resolve {
-    pub fn new(device: &wgpu::Device) -> Self {
+    /// Resolves a canvas of `samples` per pixel into pictures of `format`.
+    pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("quadrant plot resolve"),
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -36,7 +47,7 @@ impl Resolve {
             device,
             &PipelineSpec {
                 label: "quadrant plot resolve",
-                shader: SHADER,
+                shader: &shader(samples),
                 entry_points: MAIN_ENTRY_POINTS,
                 bind_group_layouts: &[&layout],
                 vertex: Some(wgpu::VertexBufferLayout {
@@ -44,7 +55,7 @@ impl Resolve {
                     step_mode: wgpu::VertexStepMode::Vertex,
                     attributes: &ATTRIBUTES,
                 }),
-                target_format: FORMAT,
+                target_format: format,
                 sample_count: 1,
                 blend: None,
             },

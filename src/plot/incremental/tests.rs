@@ -31,7 +31,7 @@ fn image(renderer: &OffscreenRenderer, target: &IncrementalTarget) -> RgbaImage 
 /// `scene` drawn whole on a target of its own: the paused frame.
 fn whole(renderer: &OffscreenRenderer, scene: &Scene, samples: u32) -> RgbaImage {
     let (device, queue) = renderer.device_and_queue();
-    let mut target = IncrementalTarget::new(device, samples);
+    let mut target = IncrementalTarget::new(device, samples, FORMAT);
     target.draw(device, queue, scene);
     assert!(target.last_redraw().full);
     image(renderer, &target)
@@ -137,7 +137,7 @@ fn moving_against_paused(scenes: &[Scene]) -> f64 {
     let renderer = OffscreenRenderer::new().unwrap_or_else(|e| panic!("{e}"));
     let samples = renderer.sample_count();
     let (device, queue) = renderer.device_and_queue();
-    let mut target = IncrementalTarget::new(device, samples);
+    let mut target = IncrementalTarget::new(device, samples, FORMAT);
     let mut redrawn = 0.0;
     for (frame, scene) in scenes.iter().enumerate() {
         target.draw(device, queue, scene);
@@ -275,7 +275,7 @@ fn line(x: f64, color: Color) -> Item {
 fn a_line_moving_under_a_translucent_label_redraws_only_its_tiles() {
     let renderer = OffscreenRenderer::new().unwrap_or_else(|e| panic!("{e}"));
     let (device, queue) = renderer.device_and_queue();
-    let mut target = IncrementalTarget::new(device, renderer.sample_count());
+    let mut target = IncrementalTarget::new(device, renderer.sample_count(), FORMAT);
     let label = Item::Text {
         text: "predicted 13.0 kn".into(),
         position: [20.0, 60.0],
