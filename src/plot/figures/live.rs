@@ -203,12 +203,18 @@ fn hull_panel(
 ) -> Panel {
     let ship_data = live.ship();
     let length_m = ship_data.hull.length_m;
-    let view = view_map(instant, options.head_up);
-    let centre = view
-        .transform_point2(DVec2::new(instant.state.y0_m, instant.state.x0_m))
-        .to_array();
+    // Midship at the origin, as the playback's close-up (ship::close_up_view).
     let half = VIEW_HALF_LENGTHS * length_m;
-    let (x, y) = axes(options.head_up, centre, half);
+    let (view, x, y) = if options.head_up {
+        let (x, y) = axes(true, [0.0, 0.0], half);
+        (view_map(instant, true), x, y)
+    } else {
+        (
+            ship::close_up_view(&instant.state),
+            Axis::with_range(ship::EAST_OF_MIDSHIP, -half, half),
+            Axis::with_range(ship::NORTH_OF_MIDSHIP, -half, half),
+        )
+    };
     let mut panel = Panel::new("Forces on the hull", x, y);
     panel.equal_scale = true;
     // Under the panel, as in the playback: the arrows reach any corner.
@@ -230,7 +236,7 @@ fn hull_panel(
         scale,
         units,
         shown: &options.shown,
-        scale_bar_at: [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+        scale_bar_at: [-0.95 * half, -0.9 * half],
     };
     draw_on_ship(&mut panel, ship_data, instant, &frame, &picture);
     panel
@@ -333,6 +339,31 @@ mod tests {
             .filter(|s| s.points.is_empty())
             .count();
         assert_eq!(legend, Mechanism::ALL.len() + 1);
+        // North-up the chart reads earth axes around the ship, and the close-up of
+        // the hull metres from midship: its axes stay still while the ship moves.
+        let north_up = live_figure(&live, &prediction, 120.0, &scale, &Default::default());
+        let state = live.present().state;
+        let half = VIEW_HALF_LENGTHS * live.ship().hull.length_m;
+        let chart = &north_up.panels[0];
+        let x_range = chart.x.range.unwrap_or([f64::NAN; 2]);
+        assert!(
+            ((x_range[0] + x_range[1]) / 2.0 - state.y0_m).abs() < 1e-6,
+            "{x_range:?}"
+        );
+        let hull = &north_up.panels[1];
+        assert_eq!(hull.x.range, Some([-half, half]));
+        assert_eq!(hull.y.range, Some([-half, half]));
+        assert_eq!(hull.y.label, "north of midship (m)");
+        // Midship at the origin: no point of the outline is farther than the bow.
+        let length_m = live.ship().hull.length_m;
+        let farthest = (hull.shapes[0].points.iter())
+            .map(|p| p[0].hypot(p[1]))
+            .fold(0.0, f64::max);
+        assert!(
+            farthest > 0.45 * length_m && farthest < 0.55 * length_m,
+            "{farthest}"
+        );
+        assert!(state.y0_m.hypot(state.x0_m) > 1000.0, "{state:?}");
     }
 
     #[test]

@@ -78,12 +78,16 @@ fn ship_panel(
     let length_m = ship.hull.length_m;
     let outline = HullOutline::of_ship(ship);
     let units = options.units(ship, run);
-    let centre = [instant.state.y0_m, instant.state.x0_m];
+    let view = ship::close_up_view(&instant.state);
+    let on_view = |points: Vec<[f64; 2]>| -> Vec<[f64; 2]> {
+        let to = |p: [f64; 2]| view.transform_point2(p.into()).to_array();
+        points.into_iter().map(to).collect()
+    };
     let half = VIEW_HALF_LENGTHS * length_m;
     let mut panel = Panel::new(
         format!("t = {:.1} s", instant.time_s),
-        Axis::with_range("y0 (m)", centre[0] - half, centre[0] + half),
-        Axis::with_range("x0 (m)", centre[1] - half, centre[1] + half),
+        Axis::with_range(ship::EAST_OF_MIDSHIP, -half, half),
+        Axis::with_range(ship::NORTH_OF_MIDSHIP, -half, half),
     );
     panel.equal_scale = true;
     // Under the panel: the arrows and their labels reach any corner of it.
@@ -93,10 +97,10 @@ fn ship_panel(
     {
         panel.series.push(Series {
             label: String::new(),
-            points: track_until(&ghost.run.history, &at),
+            points: on_view(track_until(&ghost.run.history, &at)),
             style: style::RunStyle::Ghost.line(1),
         });
-        let frame = ship::frame_of(&at.state);
+        let frame = view * ship::frame_of(&at.state);
         panel.shapes.push(ship::hull_shape(
             &outline,
             &frame,
@@ -106,10 +110,10 @@ fn ship_panel(
     }
     panel.series.push(Series {
         label: String::new(),
-        points: track_until(&run.run.history, instant),
+        points: on_view(track_until(&run.run.history, instant)),
         style: run.style.line(0),
     });
-    let frame = ship::frame_of(&instant.state);
+    let frame = view * ship::frame_of(&instant.state);
     panel.shapes.push(ship::hull_shape(
         &outline,
         &frame,
@@ -121,7 +125,7 @@ fn ship_panel(
         scale: &scale,
         units,
         shown: &options.shown,
-        scale_bar_at: [centre[0] - 0.95 * half, centre[1] - 0.9 * half],
+        scale_bar_at: [-0.95 * half, -0.9 * half],
     };
     draw_on_ship(&mut panel, ship, instant, &frame, &picture);
     panel

@@ -27,6 +27,18 @@ pub fn frame_of(state: &ShipState) -> DAffine2 {
     body_to_drawing(state.x0_m, state.y0_m, state.psi_rad)
 }
 
+/// The axes of a close-up of the ship, north-up: metres east and north of midship.
+pub const EAST_OF_MIDSHIP: &str = "east of midship (m)";
+pub const NORTH_OF_MIDSHIP: &str = "north of midship (m)";
+
+/// The map from earth axes to a close-up's drawing: midship at the origin, north up.
+/// Why not the earth's axes around the ship: their grid and numbers would slide under
+/// a moving ship, redrawn every frame of a playback or live session, and the numbers
+/// are the chart's and the trajectory's to give; the close-up gives the scale.
+pub fn close_up_view(state: &ShipState) -> DAffine2 {
+    DAffine2::from_translation(-glam::DVec2::new(state.y0_m, state.x0_m))
+}
+
 /// The hull outline placed at the instant.
 pub fn hull_shape(outline: &HullOutline, frame: &DAffine2, fill: Color, edge: Color) -> Shape {
     Shape {

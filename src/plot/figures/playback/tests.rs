@@ -51,12 +51,25 @@ fn the_ship_panel_draws_each_shown_mechanism_and_the_pivot_point() {
     assert_eq!(legend.len(), 7);
     assert!(legend[5].starts_with("Rudder: X "), "{legend:?}");
     assert!(legend[6].starts_with("Total: "), "{legend:?}");
-    // The view is centred on midship, 0.75 L each way.
-    let instant = instant_at(&run.history, 800.0).unwrap_or_else(|| panic!("empty"));
-    assert_eq!(
-        panel.x.range,
-        Some([instant.state.y0_m - 217.5, instant.state.y0_m + 217.5])
+    // Midship is the origin, north up, 0.75 L each way: the track so far (the ship's
+    // series, after the ghost's) ends there, at the present position.
+    assert_eq!(panel.x.range, Some([-217.5, 217.5]));
+    assert_eq!(panel.y.range, Some([-217.5, 217.5]));
+    assert_eq!(panel.x.label, "east of midship (m)");
+    let track = &panel.series[1].points;
+    let present = track.last().copied().unwrap_or([f64::NAN; 2]);
+    assert!(
+        present[0].abs() < 1e-9 && present[1].abs() < 1e-9,
+        "{present:?}"
     );
+    // 800 s into the turn the ship is far from where it started: the track's start
+    // is drawn that far from midship, and the panel's numbers stay those of the
+    // close-up.
+    let instant = instant_at(&run.history, 800.0).unwrap_or_else(|| panic!("empty"));
+    let start = track.first().copied().unwrap_or([f64::NAN; 2]);
+    assert!((start[0] + instant.state.y0_m).abs() < 1e-6, "{start:?}");
+    assert!((start[1] + instant.state.x0_m).abs() < 1e-6, "{start:?}");
+    assert!(instant.state.y0_m.hypot(instant.state.x0_m) > 500.0);
     // Hiding all but the rudder leaves its arrow, the total's, velocity and scale bar.
     let options = PlaybackOptions {
         shown: vec![Mechanism::Rudder],
