@@ -251,6 +251,16 @@ fn playback_frames(c: &mut Criterion) {
             window.paint(&harness);
         })
     });
+    // Paused at 300 s: the frame egui runs while the picture holds still.
+    group.bench_function("playback, paused at 300 s", |b| {
+        b.iter(|| {
+            let cursor = harness.state_mut().cursor_mut();
+            cursor.playing = false;
+            cursor.time_s = 300.0;
+            harness.step();
+            window.paint(&harness);
+        })
+    });
     group.finish();
 }
 
@@ -286,6 +296,15 @@ fn live_frames(c: &mut Criterion) {
     group.bench_function("live, tanker hard to starboard at x60", |b| {
         b.iter(|| {
             frame(&mut harness);
+            window.paint(&harness);
+        })
+    });
+    group.bench_function("live, paused", |b| {
+        b.iter(|| {
+            if let Some(run) = harness.state_mut().live_mut().run.as_mut() {
+                run.paused = true;
+            }
+            harness.step();
             window.paint(&harness);
         })
     });
