@@ -11,7 +11,8 @@ use crate::playback::{Instant, LargestForces, Mechanism};
 use crate::plot::figure::{Arrow, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series};
 use crate::plot::figures::playback::forces::{ForceScale, ForceUnits};
 use crate::plot::figures::playback::on_ship::{ForcePicture, draw_on_ship};
-use crate::plot::figures::playback::{LONGEST_ARROW_LENGTHS, VIEW_HALF_LENGTHS, ship};
+use crate::plot::figures::playback::ship::{self, mapped};
+use crate::plot::figures::playback::{LONGEST_ARROW_LENGTHS, VIEW_HALF_LENGTHS};
 use crate::plot::figures::style;
 use crate::plot::figures::{HullOutline, environment_note};
 use crate::simulation::history::History;
@@ -52,12 +53,6 @@ fn view_map(instant: &Instant, head_up: bool) -> DAffine2 {
     } else {
         DAffine2::IDENTITY
     }
-}
-
-fn mapped(view: &DAffine2, points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
-    points
-        .map(|p| view.transform_point2(DVec2::from(p)).to_array())
-        .collect()
 }
 
 /// The predicted track from the present on.
@@ -209,11 +204,8 @@ fn hull_panel(
         let (x, y) = axes(true, [0.0, 0.0], half);
         (view_map(instant, true), x, y)
     } else {
-        (
-            ship::close_up_view(&instant.state),
-            Axis::with_range(ship::EAST_OF_MIDSHIP, -half, half),
-            Axis::with_range(ship::NORTH_OF_MIDSHIP, -half, half),
-        )
+        let (x, y) = ship::close_up_axes(half);
+        (ship::close_up_view(&instant.state), x, y)
     };
     let mut panel = Panel::new("Forces on the hull", x, y);
     panel.equal_scale = true;

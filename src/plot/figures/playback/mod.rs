@@ -79,16 +79,10 @@ fn ship_panel(
     let outline = HullOutline::of_ship(ship);
     let units = options.units(ship, run);
     let view = ship::close_up_view(&instant.state);
-    let on_view = |points: Vec<[f64; 2]>| -> Vec<[f64; 2]> {
-        let to = |p: [f64; 2]| view.transform_point2(p.into()).to_array();
-        points.into_iter().map(to).collect()
-    };
+    let on_view = |points: Vec<[f64; 2]>| ship::mapped(&view, points.into_iter());
     let half = VIEW_HALF_LENGTHS * length_m;
-    let mut panel = Panel::new(
-        format!("t = {:.1} s", instant.time_s),
-        Axis::with_range(ship::EAST_OF_MIDSHIP, -half, half),
-        Axis::with_range(ship::NORTH_OF_MIDSHIP, -half, half),
-    );
+    let (x, y) = ship::close_up_axes(half);
+    let mut panel = Panel::new(format!("t = {:.1} s", instant.time_s), x, y);
     panel.equal_scale = true;
     // Under the panel: the arrows and their labels reach any corner of it.
     panel.legend = LegendPosition::Below;

@@ -3,13 +3,13 @@
 //! the pivot point. Each is a plain function of an instant so that other views (a
 //! live conning display) can draw the same ship.
 
-use glam::DAffine2;
+use glam::{DAffine2, DVec2};
 
 use crate::body_frame::{body_to_drawing, place, turn};
 use crate::model::motion::ShipState;
 use crate::playback::{Instant, pivot_point_m};
 use crate::plot::color::Color;
-use crate::plot::figure::{Arrow, Dash, Label, LineStyle, Series, Shape};
+use crate::plot::figure::{Arrow, Axis, Dash, Label, LineStyle, Series, Shape};
 use crate::plot::figures::HullOutline;
 use crate::plot::figures::style::INK;
 use crate::units::{m_s_to_knots, rad_to_deg};
@@ -27,16 +27,28 @@ pub fn frame_of(state: &ShipState) -> DAffine2 {
     body_to_drawing(state.x0_m, state.y0_m, state.psi_rad)
 }
 
-/// The axes of a close-up of the ship, north-up: metres east and north of midship.
-pub const EAST_OF_MIDSHIP: &str = "east of midship (m)";
-pub const NORTH_OF_MIDSHIP: &str = "north of midship (m)";
+/// The axes of a close-up of the ship, north-up: metres east and north of midship,
+/// `half_m` each way.
+pub fn close_up_axes(half_m: f64) -> (Axis, Axis) {
+    (
+        Axis::with_range("east of midship (m)", -half_m, half_m),
+        Axis::with_range("north of midship (m)", -half_m, half_m),
+    )
+}
+
+/// Earth points (y0, x0) in a drawing's axes.
+pub fn mapped(view: &DAffine2, points: impl Iterator<Item = [f64; 2]>) -> Vec<[f64; 2]> {
+    points
+        .map(|p| view.transform_point2(DVec2::from(p)).to_array())
+        .collect()
+}
 
 /// The map from earth axes to a close-up's drawing: midship at the origin, north up.
 /// Why not the earth's axes around the ship: their grid and numbers would slide under
 /// a moving ship, redrawn every frame of a playback or live session, and the numbers
 /// are the chart's and the trajectory's to give; the close-up gives the scale.
 pub fn close_up_view(state: &ShipState) -> DAffine2 {
-    DAffine2::from_translation(-glam::DVec2::new(state.y0_m, state.x0_m))
+    DAffine2::from_translation(-DVec2::new(state.y0_m, state.x0_m))
 }
 
 /// The hull outline placed at the instant.
